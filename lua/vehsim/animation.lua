@@ -50,6 +50,7 @@
 --   at         = time of the single frame when file ends in .png (default the middle)
 --   max_frames = 1500 (refuse bigger GIFs)
 local plot = require "vehsim.plot"
+local G = require "vehsim.gnuplot"
 
 local M = {}
 
@@ -211,9 +212,8 @@ end
 
 -- ---- the gnuplot script ----------------------------------------------------------------------------
 
-local function quote(s) return '"' .. tostring(s):gsub('[\\"]', "\\%0") .. '"' end
-
-local function shell_quote(s) return "'" .. s:gsub("'", "'\\''") .. "'" end
+-- every string (the title holds the vehicle's name, from a data file) through the one quoting
+local quote = G.quote
 
 local function block(L, name, rows)
   L[#L + 1] = name .. " << EOD"
@@ -255,10 +255,10 @@ local function frame_script(L, P, geometry, fr, view, route, opts)
     block(L, "$b" .. i, r)
     local g = geometry[i]
     if g.fill and is_closed(g) then
-      elements[#elements + 1] = string.format("$b%d using 1:2 with filledcurves closed fc rgb '%s' fs solid 1.0 noborder notitle", i, g.fill)
+      elements[#elements + 1] = string.format("$b%d using 1:2 with filledcurves closed fc rgb %s fs solid 1.0 noborder notitle", i, quote(g.fill))
     end
-    elements[#elements + 1] = string.format("$b%d using 1:2 with lines lc rgb '%s' lw %s notitle", i,
-                                            g.color or "#1e2414", num(g.width or 2))
+    elements[#elements + 1] = string.format("$b%d using 1:2 with lines lc rgb %s lw %s notitle", i,
+                                            quote(g.color or "#1e2414"), num(g.width or 2))
   end
   if opts.arms and #fr.arms > 0 then
     local r = {}
@@ -306,14 +306,6 @@ local function positive(opts, key, integer)
     fail("opts.%s must be a positive %s", key, integer and "integer" or "number")
   end
   return v
-end
-
-local function read_all(path)
-  local f = io.open(path, "rb")
-  if not f then return "" end
-  local s = f:read "a"
-  f:close()
-  return s
 end
 
 function M.frame_geometry(run, k, opts)
@@ -436,14 +428,14 @@ function M.animate(run, file, opts)
   local title = opts.title or string.format("%s, %g km/h%s", P.vehicle.name, P.speed * 3.6,
                                             P.k ~= 1 and string.format(" (vertical motion ×%g)", P.k) or "")
   local L = {}
-  local tmp = plot.temp_name and plot.temp_name(file) or string.format("%s.tmp%d", file, math.random(0, 0x7fffffff))
   if ext == "gif" then
     L[#L + 1] = string.format("set terminal gif animate delay %d loop 0 optimize size %d,%d noenhanced font 'sans,10'",
                               delay, W, H)
   else
     L[#L + 1] = string.format("set terminal png size %d,%d noenhanced font 'sans,10'", W, H)
   end
-  L[#L + 1] = "set output " .. quote(tmp)
+  L[#L + 1] = "set output"   -- G.render's temporary file, filled in below
+  local output_line = #L
   L[#L + 1] = "set encoding utf8"
   L[#L + 1] = string.format("set lmargin at screen %.4f; set rmargin at screen %.4f; set bmargin at screen %.4f; set tmargin at screen %.4f",
                             lm, rm, bm, tm)
@@ -458,23 +450,11 @@ function M.animate(run, file, opts)
     frame_script(L, P, geometry, frame(P, geometry, k), view, route, opts)
   end
   L[#L + 1] = "set output"
-  local text = table.concat(L, "\n") .. "\n"
-
-  local errfile = os.tmpname()
-  local pipe = io.popen(shell_quote(plot.program()) .. " 2>" .. shell_quote(errfile), "w")
-  if not pipe then os.remove(errfile); fail("cannot start gnuplot") end
-  pipe:write(text)
-  local ok, how, code = pipe:close()
-  local stderr = read_all(errfile)
-  os.remove(errfile)
-  if not ok then
-    os.remove(tmp)
-    local first = {}
-    for line in stderr:gmatch "[^\n]+" do if #first < 6 then first[#first + 1] = line:sub(1, 200) end end
-    fail("gnuplot failed (%s %s):\n  %s", tostring(how), tostring(code), table.concat(first, "\n  "))
-  end
-  local renamed, why = os.rename(tmp, file)
-  if not renamed then os.remove(tmp); fail("cannot move the animation onto %s: %s", file, tostring(why)) end
+  local written, why = G.render(function(output)
+    L[output_line] = "set output " .. output
+    return table.concat(L, "\n") .. "\n"
+  end, file)
+  if not written then fail("%s", why) end
   return file, { frames = #ks, delay = delay, size = { W, H }, width = width, from = time[ks[1]],
                  to = time[ks[#ks]], every = every }
 end

@@ -1,33 +1,71 @@
--- vehsim.files — writing output files so that nothing is ever half written.
+-- vehsim.files — the one way vehsim writes an output file: never half
+-- written, and never by replacing what the path names.
 --
--- files.write(path, fn): fn(f) writes to a temporary file beside `path`,
--- which is renamed onto `path` only when fn returned without error and the
--- file closed cleanly. An interrupted or failed write leaves the old file
--- (or no file), never a truncated one.
+-- files.write(path, fn) -> path
+--   fn(f) writes through f (a file handle whose every write is checked: a
+--   full disk or a write error raises "cannot write 'path': ..."). What
+--   `path` names decides where the bytes go (src/core/outfile.h):
+--   * a new name or a regular file: a temporary file beside it, renamed onto
+--     it only when fn returned without error and the file closed cleanly;
+--     an interrupted or failed write leaves the old file (or no file), never
+--     a truncated one; the replacement keeps the old file's permissions;
+--   * a symbolic link (also a dangling one): the same, beside the file the
+--     link points to, so the link stays a link and its target is replaced;
+--   * an existing FIFO or device (/dev/null, /dev/stdout): written directly,
+--     as it cannot be replaced atomically and replacing it would destroy it;
+--   * a directory, a missing directory or a link loop: an error.
+-- files.write_string(path, text) -> path: the same for text at hand (plot
+--   pictures rendered by gnuplot into a private temporary file).
+-- Every writer of vehsim goes through here (run:csv, run:rcd, reports,
+-- vehicle:save, study manifests, every plot and animation).
+local core = require "vehsim.core"
+
 local M = {}
 
-local counter = 0
-
-function M.temp_name(path)
-  counter = counter + 1
-  return string.format("%s.tmp%d-%d", path, os.time() % 100000, counter)
+-- f with its write method checked: the first failed write raises, naming
+-- the path (buffered writes fail late: the close is checked too).
+local function checked(f, path)
+  local function write(self, ...)
+    local ok, why = f:write(...)
+    if not ok then error(string.format("cannot write '%s': %s", path, why), 0) end
+    return self
+  end
+  return setmetatable({ write = write }, {
+    __index = function(_, k)
+      local m = f[k]
+      if type(m) ~= "function" then return m end
+      return function(_, ...) return m(f, ...) end
+    end,
+  })
 end
 
 function M.write(path, fn)
-  local tmp = M.temp_name(path)
-  local f, why = io.open(tmp, "w")
-  if not f then error(string.format("cannot write '%s': %s", path, why), 2) end
-  local ok, err = pcall(fn, f)
+  if type(path) ~= "string" then error("files.write: path must be a string, got " .. type(path), 2) end
+  local write, target, atomic = core.files.begin(path)
+  if not write then error(target, 2) end
+  local function abort() if atomic then os.remove(write) end end
+  local f, why = io.open(write, "wb")
+  if not f then
+    abort()
+    error(string.format("cannot write '%s': %s", path, why), 2)
+  end
+  local ok, err = pcall(fn, checked(f, path))
   local closed, cerr = f:close()
-  if not ok or not closed then
-    os.remove(tmp)
-    error(ok and string.format("cannot write '%s': %s", path, cerr) or err, 2)
+  if not ok then abort(); error(err, 0) end  -- as raised (an interruption stays one)
+  if not closed then
+    abort()
+    error(string.format("cannot write '%s': %s", path, cerr), 2)
   end
-  local renamed, rerr = os.rename(tmp, path)
-  if not renamed then
-    os.remove(tmp)
-    error(string.format("cannot move the output onto '%s': %s", path, rerr), 2)
+  if atomic then
+    local moved, merr = core.files.commit(write, target)
+    if not moved then error(merr, 2) end
   end
+  return path
+end
+
+function M.write_string(path, text)
+  local ok, err = pcall(M.write, path, function(f) f:write(text) end)
+  if not ok then error(err, 2) end
   return path
 end
 

@@ -24,7 +24,9 @@
 --   key      = nil | false | "top left",   -- nil: shown when some series has a title
 --   vlines   = { x1, x2, ..., title = "..." },  -- dashed vertical markers
 --   zeroaxis = false,         -- draw the x = 0 and y = 0 axes
---   commands = { "set ...", ... },  -- raw gnuplot lines, issued just before plotting
+--   commands = { "set ...", ... },  -- raw gnuplot lines, issued just before plotting:
+--                             -- an explicit opt-in to run gnuplot code (which can run
+--                             -- shell commands): never pass text from a data file here
 -- }
 --   returns the file name; with file = nil and an output function, the text;
 --   with neither, the picture is written to standard output and nil returned.
@@ -32,16 +34,23 @@
 -- Design notes:
 -- * The data travel inline in the script as data blocks ($d1 << EOD), so
 --   nothing but the picture touches the disk, and the script is self-contained.
+-- * Text is data, never code: every string of the caller's (titles, labels,
+--   series names, colours, file names) goes through G.quote (vehsim.gnuplot),
+--   so a `backquoted command`, $(...), @macro, quote or newline in a vehicle's
+--   name is drawn as written. Only `commands` is gnuplot code, on purpose.
 -- * We pick the terminal from the file extension; gnuplot never guesses. So
---   gnuplot can write to any temporary name, which we rename onto the real
---   name only after gnuplot exited with success: a reader never sees a
---   half-written picture, and a failed run leaves no file behind.
+--   gnuplot can write to a private temporary file; only after it exited with
+--   success is the picture written to the real name by vehsim.files (atomic:
+--   a reader never sees a half-written picture, a failed run leaves no file;
+--   a symbolic link stays a link, a FIFO or device is written, not replaced).
 -- * The output directory must already exist (we do not create it): a typo in
 --   a path should be an error naming the directory, not a new directory.
 -- * Terminals run "noenhanced": labels such as "x_1" or "m/s^2" print as
 --   written instead of turning into sub/superscripts.
 -- * Errors in arguments and gnuplot failures are raised at the caller's line
 --   (error level 2 from the public function), prefixed with the function name.
+local G = require "vehsim.gnuplot"
+
 local M = {}
 
 local DEFAULT_SIZE = {
@@ -71,19 +80,9 @@ local function public(name, fn)
 end
 
 ---------------------------------------------------------------------------
--- Finding gnuplot.
+-- Finding and running gnuplot: vehsim.gnuplot.
 ---------------------------------------------------------------------------
-local override          -- set by set_program; nil: $VEHSIM_GNUPLOT or "gnuplot"
-local found = {}        -- program -> true/false, so `command -v` runs once
-local terminals = {}    -- program -> set of terminal names it knows
-
-local function shell_quote(s)
-  return "'" .. s:gsub("'", "'\\''") .. "'"
-end
-
-function M.program()
-  return override or os.getenv("VEHSIM_GNUPLOT") or "gnuplot"
-end
+function M.program() return G.program() end
 
 -- Point the module at another gnuplot (nil: back to $VEHSIM_GNUPLOT or
 -- "gnuplot"). Returns the previous override, so a caller can restore it.
@@ -91,52 +90,25 @@ function M.set_program(path)
   if path ~= nil and type(path) ~= "string" then
     error("vs.plot.set_program: path must be a string or nil", 2)
   end
-  local previous = override
-  override = path
-  return previous
+  return G.set_program(path)
 end
 
-local function gnuplot()
-  local prog = M.program()
-  if found[prog] == nil then
-    found[prog] = os.execute("command -v " .. shell_quote(prog) .. " >/dev/null 2>&1") == true
-  end
-  if not found[prog] then
-    local hint = prog ~= "gnuplot"
-      and string.format(" (program '%s' from VEHSIM_GNUPLOT or plot.set_program is not runnable)", prog)
-      or ""
-    fail("gnuplot not found: install it with 'apt-get install gnuplot-nox'%s", hint)
-  end
-  return prog
-end
-
--- The terminals this gnuplot was built with (gnuplot-nox has pngcairo, but a
--- build without cairo only has the libgd "png"). `print` goes to stderr
--- unless told otherwise, hence `set print "-"`.
-local function has_terminal(name)
-  local prog = gnuplot()
-  if not terminals[prog] then
-    local set = {}
-    local p = io.popen(shell_quote(prog) .. [[ -e 'set print "-"; print GPVAL_TERMINALS' 2>/dev/null]])
-    if p then
-      for t in p:read("a"):gmatch("%S+") do set[t] = true end
-      p:close()
-    end
-    terminals[prog] = set
-  end
-  return terminals[prog][name] == true
+-- Draw: G.render with the script built for the temporary output name; a
+-- gnuplot or write failure is this function's error.
+local function render(build, file)
+  local result, why = G.render(build, file)
+  if result == nil then fail("%s", why) end
+  return result
 end
 
 ---------------------------------------------------------------------------
 -- Writing the script.
 ---------------------------------------------------------------------------
 
--- A gnuplot double-quoted string: backslash and quote escaped, newlines kept
--- as gnuplot's \n (which breaks a title onto two lines).
-local function quote(s)
-  s = tostring(s):gsub('[\\"]', "\\%0"):gsub("\r?\n", "\\n")
-  return '"' .. s .. '"'
-end
+-- Every string of the caller's (titles, labels, colours) reaches the script
+-- through G.quote: gnuplot reads it back as the same text (a newline breaks
+-- a title onto two lines) and never runs a `command` or @macro in it.
+local quote = G.quote
 
 -- Numbers as %.9g (enough for plotting, compact); NaN and ±inf as "NaN",
 -- which gnuplot reads as undefined and draws as a gap in a line.
@@ -244,7 +216,7 @@ local function terminal_for(spec)
   if kind ~= "pdf" then w, h = math.floor(w + 0.5), math.floor(h + 0.5) end
   local line
   if kind == "png" then
-    local name = has_terminal("pngcairo") and "pngcairo" or "png"
+    local name = G.has_terminal("pngcairo") and "pngcairo" or "png"
     line = string.format("set terminal %s size %d,%d noenhanced background rgb 'white' font 'sans,10'", name, w, h)
   elseif kind == "svg" then
     line = string.format("set terminal svg size %d,%d noenhanced background rgb 'white' font 'sans,10'", w, h)
@@ -257,12 +229,13 @@ local function terminal_for(spec)
 end
 
 -- The whole gnuplot script for a validated spec, written to `output`.
+-- (`output` is already quoted for gnuplot: G.render's temporary file)
 local function script(spec, panels, term_line, graphics, output)
   local L = {}
   local function add(fmt, ...) L[#L + 1] = select("#", ...) > 0 and string.format(fmt, ...) or fmt end
 
   add(term_line)
-  add("set output %s", quote(output))
+  add("set output %s", output)
   add("set encoding utf8")
 
   -- Data blocks first: one per series, numbered through all panels.
@@ -355,59 +328,6 @@ local function script(spec, panels, term_line, graphics, output)
 end
 
 ---------------------------------------------------------------------------
--- Running gnuplot.
----------------------------------------------------------------------------
-local function read_all(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local s = f:read("a")
-  f:close()
-  return s
-end
-
--- The lines of gnuplot's stderr that say what went wrong: the echoed
--- command, its caret, and the "line N: message" line; else the first lines.
-local function error_excerpt(text)
-  local lines = {}
-  for line in (text or ""):gmatch("[^\n]+") do
-    line = line:gsub("%s+$", "")
-    if line ~= "" then lines[#lines + 1] = #line > 200 and (line:sub(1, 200) .. "...") or line end
-  end
-  for i, line in ipairs(lines) do
-    if line:match("line %d+:") then
-      return table.concat(lines, "\n  ", math.max(1, i - 2), i)
-    end
-  end
-  if #lines == 0 then return "(no message)" end
-  return table.concat(lines, "\n  ", 1, math.min(#lines, 5))
-end
-
-local tmp_counter = 0
-local function temp_name(file)
-  repeat
-    tmp_counter = tmp_counter + 1
-    local name = string.format("%s.tmp%d-%d", file, math.random(0, 0x7fffffff), tmp_counter)
-    if not io.open(name, "rb") then return name end
-  until false
-end
-
--- Run `text` through gnuplot, which writes `output`. Raises on failure with
--- the first error lines of gnuplot's stderr.
-local function run(text)
-  local prog = gnuplot()
-  local errfile = os.tmpname()
-  local pipe = io.popen(shell_quote(prog) .. " 2>" .. shell_quote(errfile), "w")
-  if not pipe then os.remove(errfile); fail("cannot start gnuplot ('%s')", prog) end
-  pipe:write(text)
-  local ok, how, code = pipe:close()
-  local stderr = read_all(errfile)
-  os.remove(errfile)
-  if not ok then
-    fail("gnuplot failed (%s %s):\n  %s", tostring(how), tostring(code), error_excerpt(stderr))
-  end
-end
-
----------------------------------------------------------------------------
 -- plot.xy
 ---------------------------------------------------------------------------
 local function xy(spec)
@@ -479,25 +399,15 @@ local function xy(spec)
     if spec.file:match("/$") then fail("file %q names a directory", spec.file) end
   end
 
-  -- gnuplot always writes a temporary file: next to the target (so the
-  -- rename is atomic), or in /tmp for text that only goes to the caller.
-  local tmp = spec.file and temp_name(spec.file) or os.tmpname()
-  local ok, err = pcall(run, script(spec, copies, term_line, graphics, tmp))
-  if not ok then os.remove(tmp); error(err, 0) end
-
-  if not spec.file then
-    local text = (read_all(tmp) or ""):gsub("^\f", "")
-    os.remove(tmp)
-    if spec.output then
-      spec.output(text)
-      return text
-    end
-    io.write(text)   -- at the prompt: the picture is shown, nothing returned to echo
-    return nil
+  local function build(output) return script(spec, copies, term_line, graphics, output) end
+  if spec.file then return render(build, spec.file) end
+  local text = render(build, nil):gsub("^\f", "")
+  if spec.output then
+    spec.output(text)
+    return text
   end
-  local renamed, why = os.rename(tmp, spec.file)
-  if not renamed then os.remove(tmp); fail("cannot move the plot onto %s: %s", spec.file, why) end
-  return spec.file
+  io.write(text)   -- at the prompt: the picture is shown, nothing returned to echo
+  return nil
 end
 
 M.xy = public("vs.plot.xy", xy)
@@ -523,9 +433,8 @@ local function map(spec)
   if kind == "dumb" then fail("a map needs a graphics file (.png, .svg or .pdf)") end
   local L = {}
   local function add(fmt, ...) L[#L + 1] = select("#", ...) > 0 and string.format(fmt, ...) or fmt end
-  local tmp = temp_name(spec.file)
   add(term_line)
-  add("set output %s", quote(tmp))
+  add("set output")   -- line 2: G.render's temporary file, filled in below
   add("set encoding utf8")
   add("$grid << EOD")
   for j = 1, #y do
@@ -568,11 +477,10 @@ local function map(spec)
   add("set surface")
   add("splot " .. table.concat(plots, ", \\\n  "))
   add("set output")
-  local ok, err = pcall(run, table.concat(L, "\n") .. "\n")
-  if not ok then os.remove(tmp); error(err, 0) end
-  local renamed, why = os.rename(tmp, spec.file)
-  if not renamed then os.remove(tmp); fail("cannot move the plot onto %s: %s", spec.file, why) end
-  return spec.file
+  return render(function(output)
+    L[2] = "set output " .. output
+    return table.concat(L, "\n") .. "\n"
+  end, spec.file)
 end
 
 M.map = public("vs.plot.map", map)

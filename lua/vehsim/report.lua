@@ -29,6 +29,7 @@
 -- % change is 100·(other − baseline)/|baseline|; nil (printed "-") when the baseline is 0.
 local core = require "vehsim.core"
 local files = require "vehsim.files"
+local interrupt = require "vehsim.interrupt"
 local plot = require "vehsim.plot"
 require "vehsim.plot_run" -- plot.channel_unit
 
@@ -239,7 +240,7 @@ end
 function Report:write(basename)
   if type(basename) ~= "string" or basename == "" then error("report:write: basename must be a path without extension", 2) end
   local written = {}
-  local ok, err = pcall(function()
+  local ok, err = interrupt.pcall(function()
     written.rms = files.write(basename .. ".rms", function(f)
       f:write("# vehsim RMS, minimum and maximum: ", title(self), "\n")
       for _, l in ipairs(rms_table(self)) do f:write(l, "\n") end
@@ -372,7 +373,7 @@ end
 function Compare:write(basename)
   if type(basename) ~= "string" or basename == "" then error("compare:write: basename must be a path without extension", 2) end
   local written = {}
-  local ok, err = pcall(function()
+  local ok, err = interrupt.pcall(function()
     written.csv = files.write(basename .. ".csv", function(f)
       f:write("channel,unit,statistic,", csv_field(self.titles[1]), ",", csv_field(self.titles[2]), ",change_percent\n")
       for _, row in ipairs(self.rows) do

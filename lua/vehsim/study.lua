@@ -38,6 +38,7 @@
 -- baseline and optimum side by side (compare_<k>.txt/.csv per scenario).
 local core = require "vehsim.core"
 local files = require "vehsim.files"
+local interrupt = require "vehsim.interrupt"
 local legacy = require "vehsim.legacy"
 local lfs = require "lfs"
 local minimize = require "vehsim.minimize"
@@ -542,7 +543,8 @@ function M.optimise(study)
   M.write_plots(best, v)
   setmetatable(best, M.Best)
   -- the final comparison: baseline vs optimum on every scenario (Table 4.3 report)
-  local ok_cmp, err_cmp = pcall(best.compare, best, v)
+  -- (a failed plot or comparison is reported and the optimum kept; Ctrl-C still stops)
+  local ok_cmp, err_cmp = interrupt.pcall(best.compare, best, v)
   if not ok_cmp then io.stderr:write("optimise: comparison not written: ", tostring(err_cmp), "\n") end
   return best
 end
@@ -580,7 +582,7 @@ end
 function M.write_plots(best, baseline_vehicle)
   local dir, n = best.output, #best.variables
   local ev, xs, fs = parse_rows(best.history, n)
-  local ok, err = pcall(function()
+  local ok, err = interrupt.pcall(function()
     V().plot.xy { file = dir .. "/convergence.png", title = "Objective per simulation (thesis Fig. 4.3)",
                  xlabel = "evaluation", ylabel = "objective F",
                  series = { { x = ev, y = fs, title = "F", style = "linespoints" } } }

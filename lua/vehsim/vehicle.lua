@@ -36,6 +36,8 @@
 -- copy; .characteristic gives a characteristic object (a copy). Reading an unknown field
 -- is an error, never nil.
 local core = require "vehsim.core"
+local files = require "vehsim.files"
+local interrupt = require "vehsim.interrupt"
 local C = core.vehicle
 
 local M = {}
@@ -622,24 +624,12 @@ local function vehicle_file(v)
   return table.concat(out, "\n") .. "\n"
 end
 
--- Write the vehicle file atomically: a temporary name in the same folder, then rename.
+-- Write the vehicle file through vehsim.files (atomic; links and devices respected).
 function methods.save(v, path)
   if type(path) ~= "string" then raise("save: expected a file name, got " .. type_name(path)) end
   local text = vehicle_file(v)
-  local tmp = string.format("%s.tmp%d", path, math.random(1, 1 << 30))
-  local f, err = io.open(tmp, "w")
-  if not f then raise(string.format("save: cannot write %s (%s)", path, err)) end
-  local ok, werr = f:write(text)
-  local closed, cerr = f:close()
-  if not ok or not closed then
-    os.remove(tmp)
-    raise(string.format("save: cannot write %s (%s)", path, tostring(werr or cerr)))
-  end
-  local renamed, rerr = os.rename(tmp, path)
-  if not renamed then
-    os.remove(tmp)
-    raise(string.format("save: cannot write %s (%s)", path, tostring(rerr)))
-  end
+  local ok, err = interrupt.pcall(files.write_string, path, text)
+  if not ok then raise(string.format("save: cannot write %s (%s)", path, tostring(err):gsub("^cannot write '.-': ", ""))) end
 end
 
 local function copy(t)

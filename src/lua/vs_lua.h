@@ -98,6 +98,10 @@ int vs_lua_open_optim(lua_State *L);
  * core.tyre.spokes. */
 int vs_lua_open_tyre(lua_State *L);
 
+/* Output helpers (l_output.c): core.gnuplot (quoting) and core.files (atomic outputs). */
+int vs_lua_open_gnuplot(lua_State *L);
+int vs_lua_open_files(lua_State *L);
+
 /* The C module "vehsim.core". */
 int luaopen_vehsim_core(lua_State *L);
 
