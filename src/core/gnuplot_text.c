@@ -23,10 +23,14 @@ static size_t finish(sink *k)
     return k->len;
 }
 
-static int is_control(unsigned char c) { return (c >= 0x01 && c < 0x20) || c == 0x7f; }
+/* Bytes written as octal escapes: control bytes, and the single quote
+ * (gnuplot 5.4 reads a doubled '' as a quote only after the first character
+ * of a literal, so '''a' fails: the quote never goes in a single-quoted
+ * piece). */
+static int is_escaped(unsigned char c) { return (c >= 0x01 && c < 0x20) || c == 0x7f || c == '\''; }
 
 /* Append the expression for s to k: single-quoted pieces for printable
- * bytes, double-quoted octal escapes for control bytes. */
+ * bytes, double-quoted octal escapes for the others. */
 static void quote_into(sink *k, const char *prefix, const char *s, size_t n)
 {
     int in_double = 0;
@@ -34,7 +38,7 @@ static void quote_into(sink *k, const char *prefix, const char *s, size_t n)
     put(k, prefix, strlen(prefix));
     for (size_t i = 0; i < n; i++) {
         unsigned char c = (unsigned char)s[i];
-        if (is_control(c)) {
+        if (is_escaped(c)) {
             if (!in_double)
                 put(k, "'.\"", 3);
             in_double = 1;
@@ -46,9 +50,7 @@ static void quote_into(sink *k, const char *prefix, const char *s, size_t n)
         if (in_double)
             put(k, "\".'", 3);
         in_double = 0;
-        if (c == '\'')
-            put(k, "''", 2);
-        else if (c == '\0')
+        if (c == '\0')
             put(k, "\xef\xbf\xbd", 3); /* U+FFFD: gnuplot strings end at NUL */
         else
             put(k, (const char *)&s[i], 1);

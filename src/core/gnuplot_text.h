@@ -4,19 +4,21 @@
  * gnuplot runs `...` (backquotes) inside double-quoted strings as a shell
  * command, expands @name macros outside strings and treats backslashes in
  * double quotes as escapes. Inside single quotes it does none of this: the
- * only special character is the quote itself, written twice (''). A single-
- * quoted string cannot hold a line break, though: a raw newline would end the
- * command and turn the rest of the text into the next command. So:
+ * only special character is the quote itself. A single-quoted string cannot
+ * hold a line break, though: a raw newline would end the command and turn
+ * the rest of the text into the next command. So:
  *
  *   vs_gnuplot_quote writes a gnuplot string EXPRESSION, a concatenation of
- *   single-quoted pieces (printable bytes, ' doubled) and double-quoted
- *   pieces that hold nothing but three-digit octal escapes ("\012") for the
- *   control bytes 0x01-0x1f and 0x7f:  a'b<LF>c  ->  'a''b'."\012".'c'.
+ *   single-quoted pieces, which hold the printable bytes (and bytes >= 0x80)
+ *   except the quote, and double-quoted pieces, which hold nothing but
+ *   three-digit octal escapes: for the control bytes 0x01-0x1f and 0x7f and
+ *   for the quote (gnuplot's doubled '' fails at the start of a literal):
+ *   a'b<LF>c  ->  'a'."\047".'b'."\012".'c'.
  *   gnuplot evaluates it back to exactly the input bytes, except NUL (a
  *   gnuplot string is a C string and ends at a NUL): each NUL byte becomes
  *   U+FFFD (EF BF BD), the Unicode replacement character.
  *   The result never holds a backquote, '$', '@' or backslash outside a
- *   quoted piece, nor a raw line break: it is one token of one line.
+ *   single-quoted piece, nor a raw control byte: it is one token of one line.
  *
  *   vs_gnuplot_path quotes a file name for `set output`: gnuplot takes a
  *   name starting with '|' as a shell command to pipe into and expands a
