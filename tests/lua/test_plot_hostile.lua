@@ -49,13 +49,7 @@ local function markers()
   return found
 end
 
-local function read(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local s = f:read "a"
-  f:close()
-  return s
-end
+local read = T.read
 
 local function is_png(path)
   local s = read(path)

@@ -18,13 +18,7 @@ local dir = T.outdir("writers")
 dir = dir:sub(1, 1) == "/" and dir or (lfs.currentdir() .. "/" .. dir)
 os.execute("rm -rf '" .. dir .. "'/*")
 
-local function read(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local s = f:read "a"
-  f:close()
-  return s
-end
+local read = T.read
 local function put(path, text) local f = assert(io.open(path, "wb")); f:write(text); f:close() end
 local function mode(path) return lfs.symlinkattributes(path, "mode") end
 local function target(path) return lfs.symlinkattributes(path, "target") end

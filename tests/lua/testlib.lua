@@ -5,6 +5,7 @@
 -- T.rel(got, want, rel, what)     |got - want| <= rel * |want|
 -- T.ok(cond, what), T.eq(got, want, what)
 -- T.raises(fn, fragment, what)    fn() must fail with a message containing fragment
+-- T.read(path)                    a file's bytes (nil: cannot open)
 -- T.done()                        prints "N passed, M failed" and sets the exit status
 local T = { passed = 0, failed = 0 }
 
@@ -55,6 +56,15 @@ function T.outdir(name)
   local dir = base .. "/" .. name
   lfs.mkdir(dir)
   return dir
+end
+
+-- The bytes of a file, or nil when it cannot be opened.
+function T.read(path)
+  local f = io.open(path, "rb")
+  if not f then return nil end
+  local s = f:read "a"
+  f:close()
+  return s
 end
 
 -- the repository: from the environment (CTest sets it) or two levels above this file
