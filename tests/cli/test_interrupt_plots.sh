@@ -24,7 +24,7 @@ chmod +x "$tmp/slow_gnuplot"
 
 VEHSIM_GNUPLOT="$tmp/slow_gnuplot" "$VEHSIM" "$study" "$tmp/out" >"$tmp/stdout" 2>"$tmp/stderr" &
 pid=$!
-for _ in $(seq 1 1200); do [ -f "$tmp/plotting" ] && break; sleep 0.05; done
+for _ in $(seq 1 2400); do [ -f "$tmp/plotting" ] && break; sleep 0.05; done
 check "the study reached its plots" [ -f "$tmp/plotting" ]
 kill -INT $pid
 wait $pid

@@ -93,6 +93,14 @@ T.raises(function() write(dir .. "/missing/x.txt", "x") end, "missing", "a missi
 T.raises(function() write("", "x") end, "empty", "an empty name")
 no_leftovers("errors")
 
+-- a name so long that name + ".tmp..." would pass the 255-byte limit: the
+-- temporary file gets a short name in the same directory
+local long = dir .. "/" .. string.rep("n", 250) .. ".csv"
+write(long, "long")
+T.eq(read(long), "long", "a 254-byte name is written")
+no_leftovers("long name")
+os.remove(long)
+
 -- a failed fn leaves the old file and no temporary file; its error passes unchanged
 put(dir .. "/keep.txt", "precious")
 local ok, err = pcall(files.write, dir .. "/keep.txt", function(f) f:write("half"); error("boom", 0) end)
