@@ -57,6 +57,12 @@ typedef struct vs_optim_progress_info {
     double dt;            /* LFOP time step (0 elsewhere)                          */
     double max_violation; /* largest max(g_j, 0), |h_j|, bound excess at x         */
     long evaluations;     /* points evaluated so far (simulations)                 */
+    /* The answer so far (vs_optim_progress_best): the best feasible point
+     * evaluated, or while there is none the least infeasible one
+     * (best_feasible = 0); best_x is NULL before the first evaluation. */
+    int best_feasible;
+    double best_f, best_violation;
+    const double *best_x;
 } vs_optim_progress_info;
 
 /* Non-zero return asks the optimiser to stop cleanly: it returns VS_OK with
@@ -77,7 +83,8 @@ typedef struct vs_optim_problem {
     double fd_step;
     /* No variable is ever evaluated below `floor` (-INFINITY: no floor): the
      * vehicle layer passes 2 * Delta X so that a baseline quantity never
-     * changes sign (thesis §6.3). Trajectories are held at the floor. */
+     * changes sign (thesis §6.3). Trajectories are held at the floor, and
+     * in the same way inside [lower, upper]. */
     double floor;
     vs_optim_progress_fn progress; /* optional, once per step                       */
     void *progress_user;
@@ -97,15 +104,28 @@ typedef struct vs_optim_options {
     double eps_g;      /* gradient-norm tolerance (1e-5)                          */
     int max_steps;     /* steps per LFOPC phase (1000); NLopt: iterations         */
     long max_evaluations; /* all points evaluated (0: no limit)                   */
-    double feasibility;   /* LFOPC: violation beyond which a constraint counts
-                             as violated after phase 2 (1e-6, see optim_lfopc.c);
-                             NLopt: "feasible" when choosing the best point      */
+    double feasibility;   /* a point is FEASIBLE when every g_j <= feasibility
+                             and every |h_j| <= feasibility (default 1e-4);
+                             the answer is the best feasible point. The
+                             methods aim VS_OPTIM_AIM times lower (LFOPC's
+                             projection, Dynamic-Q's acceptance), so that
+                             their end points are feasible with a margin    */
     int literal;       /* LFOPC: 1 = the literal algorithm, without the
                           robustness measures (for comparison only)              */
     int keep_history;  /* 1 (default): record every step in result.history       */
+    int end_point;     /* 1: the answer is the point the method ended at, not the
+                          best feasible point (for inner solvers: Dynamic-Q's
+                          subproblem, where LFOPC's trajectory passes within
+                          the tolerance of a constraint at a lower f than the
+                          limit point it converges to). Default 0            */
 } vs_optim_options;
 
 void vs_optim_options_default(vs_optim_options *o);
+
+/* The methods' own feasibility target is options.feasibility × VS_OPTIM_AIM
+ * (1e-6 with the default: the value both used before the answer's
+ * tolerance became an option of its own). */
+#define VS_OPTIM_AIM 1e-2
 
 /* One step of the history (LFOPC's lfopc.out, convergence plots). */
 typedef struct vs_optim_step {
@@ -138,10 +158,14 @@ typedef struct vs_optim_result {
     double max_violation; /* largest violation at x, bounds included              */
     long evaluations;     /* points evaluated (simulations), FD points included   */
     long gradients;       /* gradient evaluations (one FD batch or analytic call) */
-    int converged;        /* the method's own convergence test was met            */
+    int converged;        /* the method's own convergence test was met at a
+                             feasible point, and that point's neighbourhood
+                             holds the answer (vs_optim_result_finish)        */
+    int feasible;         /* x is feasible (else: no feasible point was found,
+                             x is the least infeasible one)                    */
     int stopped;          /* the progress callback asked to stop                  */
     char method[32];
-    char reason[160];     /* why it ended, in words                               */
+    char reason[400];     /* why it ended, in words                               */
     int n_phases;
     vs_optim_phase phases[VS_OPTIM_MAX_PHASES];
     int n_history, cap_history;
@@ -163,11 +187,14 @@ const char *vs_optim_method_list(void);
 
 /* ---- the evaluation layer (optim_fd.c), used by every method --------------- */
 
-/* Wraps a problem: counts evaluations, applies the floor, adds the bounds as
- * inequalities with exact gradients, differences f, g, h forward through the
- * batch callback. Values of the "full" inequality set: the m user g's, then
- * one per finite lower bound (lower_k - x_k), then one per finite upper
- * bound (x_k - upper_k). */
+/* Wraps a problem: counts evaluations, keeps every point in the box
+ * [max(lower, floor), upper], adds the bounds as inequalities with exact
+ * gradients, differences f, g, h through the batch callback, and remembers
+ * the answer: the best feasible point evaluated (and the least infeasible
+ * one). Values of the "full" inequality set: the m user g's, then one per
+ * finite lower bound (lower_k - x_k), then one per finite upper bound
+ * (x_k - upper_k). */
+typedef struct vs_optim_point vs_optim_point;
 typedef struct vs_optim_eval {
     const vs_optim_problem *p;
     int n, m, r, mb;       /* mb: m + number of finite bounds                     */
@@ -178,27 +205,40 @@ typedef struct vs_optim_eval {
     long max_evaluations;  /* 0: none                                             */
     int limit_hit;         /* the last failure was the evaluation limit           */
     double *xs, *fs, *gs, *hs; /* batch scratch: (n+1) points                    */
-    double *xc;            /* the floored point                                   */
+    double *xc;            /* scratch: a point moved into the box                 */
+    double *lo, *hi;       /* the box: max(lower, floor) and upper (n each)       */
+    double tol;            /* options.feasibility                                 */
+    int end_point;         /* options.end_point                                   */
+    /* The answer's candidates: every point evaluated by vs_optim_eval_point
+     * (the methods' iterates, not the finite-difference probes around them,
+     * so that the answer is a point the history shows). */
+    struct vs_optim_point *best;  /* lowest f among feasible points (have_best)  */
+    struct vs_optim_point *least; /* least violation among infeasible points     */
+    int have_best, have_least;
+    double least_violation;
+    double f_infeasible;   /* lowest f among the infeasible points (INFINITY)     */
+    double f_infeasible_violation; /* ... and its violation                       */
 } vs_optim_eval;
 
 /* One point with everything a method needs: f, the full g (mb), h (r), and
  * when gradients were asked for, df (n), dg (mb*n), dh (r*n). */
-typedef struct vs_optim_point {
+struct vs_optim_point {
     double *x, f, *g, *h, *df, *dg, *dh;
     int has_gradient;
-} vs_optim_point;
+};
 
-vs_status vs_optim_eval_init(vs_optim_eval *e, const vs_optim_problem *p, long max_evaluations,
-                             vs_error *err);
+/* o: the evaluation limit and the feasibility tolerance (NULL: defaults). */
+vs_status vs_optim_eval_init(vs_optim_eval *e, const vs_optim_problem *p,
+                             const vs_optim_options *o, vs_error *err);
 void vs_optim_eval_free(vs_optim_eval *e);
 vs_status vs_optim_point_alloc(vs_optim_point *pt, const vs_optim_eval *e, vs_error *err);
 void vs_optim_point_free(vs_optim_point *pt);
 void vs_optim_point_copy(vs_optim_point *dst, const vs_optim_point *src, const vs_optim_eval *e);
 
-/* Hold x at the floor (components below it are raised to it). */
-void vs_optim_apply_floor(const vs_optim_eval *e, double *x);
+/* Move x into the box [max(lower, floor), upper] (component by component). */
+void vs_optim_clip(const vs_optim_eval *e, double *x);
 
-/* Evaluate pt at x (floored first; pt->x gets the point evaluated), with
+/* Evaluate pt at x (moved into the box first; pt->x gets the point evaluated), with
  * gradients when `gradient` is non-zero: analytic when the problem has them,
  * else one batch of n + 1 points (see optim_fd.c). VS_ERR_NOCONVERGE with
  * "evaluation limit" when max_evaluations would be exceeded. */
@@ -208,6 +248,9 @@ vs_status vs_optim_eval_point(vs_optim_eval *e, const double *x, int gradient,
 /* Largest violation at pt: max over max(g_j, 0) (bounds included) and |h_j|. */
 double vs_optim_point_violation(const vs_optim_eval *e, const vs_optim_point *pt);
 
+/* Fill info's best_* fields from the answer so far. */
+void vs_optim_progress_best(const vs_optim_eval *e, vs_optim_progress_info *info);
+
 /* Result bookkeeping shared by the methods. */
 vs_status vs_optim_result_init(vs_optim_result *res, const vs_optim_problem *p,
                                const char *method, vs_error *err);
@@ -216,5 +259,13 @@ vs_status vs_optim_result_add_step(vs_optim_result *res, const vs_optim_progress
 /* Copy the point (x, f, user g, h, violation) into the result. */
 void vs_optim_result_set_point(vs_optim_result *res, const vs_optim_eval *e,
                                const vs_optim_point *pt);
+/* The end of every method: the answer is the best feasible point evaluated
+ * (else the least infeasible one, with "no feasible point found"). `last`
+ * is the point the method ended at (NULL: the method's own answer is the
+ * best point, as for NLopt), `converged` its own test, `how` why it ended.
+ * res->converged = converged, a feasible point exists and `last` is
+ * feasible; res->reason says how, and when lower-f points were infeasible. */
+void vs_optim_result_finish(vs_optim_result *res, const vs_optim_eval *e,
+                            const vs_optim_point *last, int converged, const char *how);
 
 #endif

@@ -52,7 +52,7 @@
  *     point, a feasibility-restoration step.
  *  5. Acceptance (merit): feasibility first, then f, non-monotone in f.
  *     With v = largest violation of the user's g, h (bounds are always met,
- *     choice 6), τ = options.feasibility, f_ref = the largest f of the
+ *     choice 6), τ = options.feasibility × VS_OPTIM_AIM (optim.h), f_ref = the largest f of the
  *     last NONMONOTONE = 8 accepted iterates (x0 included), the trial xᵗ
  *     replaces xⁱ when
  *         f(xᵗ) < f_ref and v(xᵗ) ≤ max(v(xⁱ), τ) + A   (better f, no
@@ -70,9 +70,10 @@
  *     evaluations on HS1, HS2 and converged to HS2's far minimum less
  *     often. No penalty parameter is needed (its right size depends on the
  *     unknown multipliers and on units).
- *     The ANSWER is the best point seen, not the last iterate: feasible
- *     within max(τ, FEAS_BEST = 1e-4) beats infeasible, then lower f;
- *     among infeasible points, lower violation.
+ *     The ANSWER is the best point seen, not the last iterate: the
+ *     evaluation layer's best feasible point (within options.feasibility,
+ *     optim_fd.c), or
+ *     when none was feasible the least infeasible one.
  *  6. Bounds and floor: x0 is moved into the bounds and up to the floor
  *     (HS21 starts outside its bounds); the trial point is clipped into
  *     the box, so every point evaluated respects the bounds and the floor
@@ -137,7 +138,6 @@
  * every one a real set of simulations. */
 #define STALL_ITERATIONS 12
 #define VIOL_ALLOW 1.0   /* choice 5 */
-#define FEAS_BEST 1e-4   /* choice 5: the answer */
 #define RESTORE_MIN 1e-12 /* choice 8 */
 #define RELAX 0.1        /* choice 8: curvature relaxation factor */
 #define LIN_TOL 1     /* choice 8 */
@@ -172,8 +172,7 @@ typedef struct dynq {
     vs_error *err;
     vs_optim_eval ev;
     int n, m, r;
-    vs_optim_point cur, trial, best;
-    int have_best;
+    vs_optim_point cur, trial;
     double *rho, *rho0, *range;  /* n each                                    */
     double *curv;                /* 1 + m + r: f, g_j, h_j                    */
     double *scale;               /* 1 + m + r: divisors of the subproblem     */
@@ -337,6 +336,7 @@ static vs_status solve_subproblem(dynq *q, double *xt, double *t, double *fpred)
     vs_optim_options_default(&so);
     so.delta = SUB_DELTA;
     so.eps_x = SUB_EPS_X;
+    so.end_point = 1; /* the subproblem's limit point (optim.h) */
     so.keep_history = 0;
     vs_optim_result sr;
     vs_error e2 = {0};
@@ -395,6 +395,7 @@ static vs_status report(dynq *q, const vs_optim_point *pt, stop_kind *stop)
         .method = "dynamic-q", .phase = 0, .step = q->step, .n = q->n, .x = pt->x, .f = pt->f,
         .F = pt->f, .grad_norm = pt->has_gradient ? vs_vec_norm(pt->df, q->n) : NAN, .dt = 0,
         .max_violation = violation(q, pt), .evaluations = q->ev.evaluations};
+    vs_optim_progress_best(&q->ev, &info);
     if (q->o->keep_history) {
         vs_status st = vs_optim_result_add_step(q->res, &info, q->err);
         if (st != VS_OK)
@@ -428,25 +429,10 @@ static double violation_allowance(const dynq *q, const double *xt)
     return VIOL_ALLOW * b * dd;
 }
 
-/* The best point so far (the answer): feasible within τ beats infeasible,
- * then lower f; among infeasible points, lower violation. */
-static void consider_best(dynq *q, const vs_optim_point *pt, double tau)
+/* The answer so far (the evaluation layer's, optim_fd.c) and its f. */
+static const vs_optim_point *answer(const dynq *q)
 {
-    tau = fmax(tau, FEAS_BEST);
-    double v = violation(q, pt), vb = q->have_best ? violation(q, &q->best) : INFINITY;
-    int better;
-    if (!q->have_best)
-        better = 1;
-    else if ((v <= tau) != (vb <= tau))
-        better = v <= tau;
-    else if (v <= tau)
-        better = pt->f < q->best.f;
-    else
-        better = v < vb;
-    if (better) {
-        vs_optim_point_copy(&q->best, pt, &q->ev);
-        q->have_best = 1;
-    }
+    return q->ev.have_best ? q->ev.best : q->ev.have_least ? q->ev.least : &q->cur;
 }
 
 /* ---- the method ------------------------------------------------------------------ */
@@ -466,7 +452,6 @@ static void dynq_free(dynq *q)
     free(q->d);
     vs_optim_point_free(&q->cur);
     vs_optim_point_free(&q->trial);
-    vs_optim_point_free(&q->best);
     vs_optim_eval_free(&q->ev);
 }
 
@@ -483,7 +468,7 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
     q.m = p->m;
     q.r = p->r;
     const int n = q.n, nc = 1 + q.m + q.r;
-    vs_status st = vs_optim_eval_init(&q.ev, p, o->max_evaluations, err);
+    vs_status st = vs_optim_eval_init(&q.ev, p, o, err);
     if (st != VS_OK)
         return st;
     double *xt = NULL;
@@ -500,8 +485,7 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
         goto out;
     }
     if ((st = vs_optim_point_alloc(&q.cur, &q.ev, err)) != VS_OK ||
-        (st = vs_optim_point_alloc(&q.trial, &q.ev, err)) != VS_OK ||
-        (st = vs_optim_point_alloc(&q.best, &q.ev, err)) != VS_OK)
+        (st = vs_optim_point_alloc(&q.trial, &q.ev, err)) != VS_OK)
         goto out;
 
     /* choice 6: x0 into the bounds and above the floor; choice 3: ρ(0) */
@@ -530,11 +514,10 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
     if ((st = report(&q, &q.cur, &stop)) != VS_OK)
         goto out;
 
-    const double tau = o->feasibility, eps_f = o->eps_g;
+    const double tau = o->feasibility * VS_OPTIM_AIM, eps_f = o->eps_g; /* optim.h */
     int iterations = 0, f_small = 0, rejections = 0, n_fref = 0;
     double fref[NONMONOTONE];
     fref[n_fref++] = q.cur.f;
-    consider_best(&q, &q.cur, tau);
     while (stop == STOP_NONE) {
         if (iterations >= o->max_steps) {
             stop = STOP_STEPS;
@@ -580,7 +563,7 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
         }
         if (stop != STOP_NONE)
             break;
-        double best_before = q.have_best ? q.best.f : INFINITY;
+        double best_before = answer(&q)->f;
         iterations++;
         q.step++;
         st = evaluate(&q, xt, !DYNQ_VALUE_FIRST, &q.trial, &stop);
@@ -602,8 +585,7 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
         }
         if ((st = report(&q, &q.trial, &stop)) != VS_OK)
             goto out;
-        consider_best(&q, &q.trial, tau);
-        if (q.best.f < best_before - eps_f * (1 + fabs(best_before)))
+        if (answer(&q)->f < best_before - eps_f * (1 + fabs(best_before)))
             stalled = 0;
         else if (++stalled >= STALL_ITERATIONS) {
             stop = STOP_STALL;
@@ -624,7 +606,6 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
             memmove(fref, fref + 1, (NONMONOTONE - 1) * sizeof *fref);
             fref[NONMONOTONE - 1] = q.trial.f;
         }
-        consider_best(&q, &q.trial, tau);
         /* the new iterate; the old one becomes xᵖ of the curvature formula */
         vs_optim_point tmp = q.cur;
         q.cur = q.trial;
@@ -646,20 +627,16 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
     }
     if (stop == STOP_NONE)
         stop = STOP_STEPS;
-    vs_optim_result_set_point(res, &q.ev, q.have_best ? &q.best : &q.cur);
-    res->converged = (stop == STOP_STEP || stop == STOP_RHO || stop == STOP_FTOL || stop == STOP_STALL) &&
-                     res->max_violation <= tau;
+    char how[VS_ERROR_MSG_MAX];
     if (stop == STOP_LIMIT)
-        snprintf(res->reason, sizeof res->reason, "iteration %d: %.120s", iterations,
-                 q.limit_message);
-    else if ((stop == STOP_STEP || stop == STOP_RHO || stop == STOP_FTOL || stop == STOP_STALL) &&
-             !res->converged)
-        snprintf(res->reason, sizeof res->reason,
-                 "iteration %d: %s, but a constraint is violated by %.3g", iterations,
-                 stop_text(stop), res->max_violation);
+        snprintf(how, sizeof how, "iteration %d: %.120s", iterations, q.limit_message);
     else
-        snprintf(res->reason, sizeof res->reason, "iteration %d: %s", iterations,
-                 stop_text(stop));
+        snprintf(how, sizeof how, "iteration %d: %s", iterations, stop_text(stop));
+    /* the answer is the best point by design (choice 5): no `last` */
+    vs_optim_result_finish(res, &q.ev, NULL,
+                           stop == STOP_STEP || stop == STOP_RHO || stop == STOP_FTOL ||
+                               stop == STOP_STALL,
+                           how);
     res->n_phases = 1;
     vs_optim_phase *ph = &res->phases[0];
     memset(ph, 0, sizeof *ph);
@@ -671,7 +648,7 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
     for (int k = 0; k < n; k++)
         rmax = fmax(rmax, q.rho[k]);
     ph->delta = rmax;
-    const vs_optim_point *ans = q.have_best ? &q.best : &q.cur;
+    const vs_optim_point *ans = answer(&q);
     ph->F = ph->f = ans->f;
     ph->grad_norm = ans->has_gradient ? vs_vec_norm(ans->df, n) : NAN;
     ph->max_violation = res->max_violation;

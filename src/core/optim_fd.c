@@ -1,22 +1,41 @@
 /* optim_fd.c — the evaluation layer every optimiser shares (see optim.h):
- * counting evaluations, the floor, bounds as exact inequality constraints,
- * forward-difference gradients through the batch callback, result
- * bookkeeping, option defaults and the method dispatch.
+ * counting evaluations, the box, bounds as exact inequality constraints,
+ * forward-difference gradients through the batch callback, the answer
+ * (best feasible point), result bookkeeping, option checks and defaults,
+ * and the method dispatch.
+ *
+ * The box. Every point is moved into [max(lower_k, floor), upper_k] before
+ * it is evaluated: a suspension parameter beyond the user's range may not
+ * even be simulable, and a study's history must not show points the user
+ * excluded. (The thesis treats the bounds as penalty constraints, which
+ * LFOPC's trajectory crosses by |∂f/∂x|/2μ; LFOPC here treats them as walls,
+ * see optim_lfopc.c.)
  *
  * Forward differences. One gradient of f, every g_j and every h_j costs one
  * batch of n + 1 points: x itself and x + s_k·ΔX_k·e_k, k = 1..n. Each
  * function is differenced on its own (never the penalty function: its μ·g²
  * term has curvature ~μ, so differencing P would give an error ~μ·ΔX).
- * The direction s_k is +1 (forward) unless x_k + ΔX would leave the upper
- * bound; then it is −1 (backward) provided x_k − ΔX stays at or above the
- * floor, so that no point of the sweep is evaluated below the floor or,
- * where the range allows, above the upper bound (a suspension parameter
- * beyond its range may not even be simulable). The divisor is the step as
- * represented, (x_k + s·ΔX) − x_k, to keep rounding out of the quotient.
+ * The direction s_k is +1 (forward) unless x_k + ΔX would leave the box;
+ * then it is −1 (backward). When the box is narrower than ΔX on both
+ * sides, the step goes to the wall with more room (shortened to it); a
+ * variable with lower = upper gets a zero derivative. So no point of a
+ * sweep is outside the box. The divisor is the step as represented,
+ * (x_k + s·ΔX) − x_k, to keep rounding out of the quotient.
  * ΔX is problem.fd_step (absolute, thesis default 0.05), or when that is
  * <= 0, √ε·max(1, |x_k|): right for smooth analytic functions, where a
  * step of 0.05 would bias the gradient by ΔX/2·f'' (on HS35 that alone
- * moves the minimum by more than the pass tolerance). */
+ * moves the minimum by more than the pass tolerance).
+ *
+ * The answer. Every point a method evaluates through vs_optim_eval_point
+ * (its iterates; the finite-difference probes are not candidates, so the
+ * answer is always a point of the history) is a candidate: the answer is
+ * the lowest f among the FEASIBLE ones (every g_j <= τ, every |h_j| <= τ,
+ * τ = options.feasibility), or when none was feasible the one of least
+ * violation. This is done once here rather than in each method: a penalty
+ * method's last point is feasible only to O(1/μ), and a method that ends
+ * on an infeasible point (LFOPC stopping on the step criterion in phase 2,
+ * COBYLA whose improvements all broke a constraint) must not return it as
+ * the optimum. */
 #include "optim.h"
 
 #include <float.h>
@@ -49,7 +68,7 @@ void vs_optim_options_default(vs_optim_options *o)
     o->eps_g = 1e-5;    /* "... for norm of gradient vector of penalty function" */
     o->max_steps = 1000; /* "Maximum number of steps per phase"               */
     o->max_evaluations = 0;
-    o->feasibility = 1e-6;
+    o->feasibility = 1e-4; /* the answer's tolerance: see optim.h */
     o->literal = 0;
     o->keep_history = 1;
 }
@@ -77,15 +96,23 @@ static const char *format_x(const double *x, int n, char *buf, size_t size)
 
 /* ---- the evaluation layer -------------------------------------------------- */
 
-vs_status vs_optim_eval_init(vs_optim_eval *e, const vs_optim_problem *p, long max_evaluations,
-                             vs_error *err)
+vs_status vs_optim_eval_init(vs_optim_eval *e, const vs_optim_problem *p,
+                             const vs_optim_options *o, vs_error *err)
 {
+    vs_optim_options dflt;
+    if (!o) {
+        vs_optim_options_default(&dflt);
+        o = &dflt;
+    }
     memset(e, 0, sizeof *e);
     e->p = p;
     e->n = p->n;
     e->m = p->m;
     e->r = p->r;
-    e->max_evaluations = max_evaluations;
+    e->max_evaluations = o->max_evaluations;
+    e->tol = o->feasibility;
+    e->end_point = o->end_point;
+    e->f_infeasible = e->f_infeasible_violation = INFINITY;
     int nb = 0;
     for (int k = 0; k < p->n; k++)
         nb += (p->lower && isfinite(p->lower[k])) + (p->upper && isfinite(p->upper[k]));
@@ -99,11 +126,21 @@ vs_status vs_optim_eval_init(vs_optim_eval *e, const vs_optim_problem *p, long m
     e->gs = malloc(pts * (size_t)(p->m ? p->m : 1) * sizeof *e->gs);
     e->hs = malloc(pts * (size_t)(p->r ? p->r : 1) * sizeof *e->hs);
     e->xc = malloc(n * sizeof *e->xc);
+    e->lo = malloc(n * sizeof *e->lo);
+    e->hi = malloc(n * sizeof *e->hi);
+    e->best = calloc(1, sizeof *e->best);
+    e->least = calloc(1, sizeof *e->least);
     if (!e->bound_var || !e->bound_sign || !e->bound_value || !e->xs || !e->fs || !e->gs ||
-        !e->hs || !e->xc) {
+        !e->hs || !e->xc || !e->lo || !e->hi || !e->best || !e->least ||
+        vs_optim_point_alloc(e->best, e, err) != VS_OK ||
+        vs_optim_point_alloc(e->least, e, err) != VS_OK) {
         vs_optim_eval_free(e);
         return vs_error_set(err, VS_ERR_MEMORY, "optimiser: out of memory for %d variables",
                             p->n);
+    }
+    for (int k = 0; k < p->n; k++) {
+        e->lo[k] = fmax(p->lower ? p->lower[k] : -INFINITY, p->floor);
+        e->hi[k] = p->upper ? p->upper[k] : INFINITY;
     }
     int b = 0;
     for (int k = 0; k < p->n; k++)
@@ -131,8 +168,18 @@ void vs_optim_eval_free(vs_optim_eval *e)
     free(e->gs);
     free(e->hs);
     free(e->xc);
+    free(e->lo);
+    free(e->hi);
+    if (e->best)
+        vs_optim_point_free(e->best);
+    if (e->least)
+        vs_optim_point_free(e->least);
+    free(e->best);
+    free(e->least);
     e->bound_var = NULL;
     e->bound_sign = e->bound_value = e->xs = e->fs = e->gs = e->hs = e->xc = NULL;
+    e->lo = e->hi = NULL;
+    e->best = e->least = NULL;
 }
 
 vs_status vs_optim_point_alloc(vs_optim_point *pt, const vs_optim_eval *e, vs_error *err)
@@ -176,14 +223,32 @@ void vs_optim_point_copy(vs_optim_point *dst, const vs_optim_point *src, const v
     dst->has_gradient = src->has_gradient;
 }
 
-void vs_optim_apply_floor(const vs_optim_eval *e, double *x)
+void vs_optim_clip(const vs_optim_eval *e, double *x)
 {
-    const double fl = e->p->floor;
-    if (!(fl > -INFINITY))
-        return;
     for (int k = 0; k < e->n; k++)
-        if (x[k] < fl)
-            x[k] = fl;
+        x[k] = fmin(fmax(x[k], e->lo[k]), e->hi[k]);
+}
+
+/* The answer's bookkeeping (see the header comment): pt is a candidate. */
+static void consider(vs_optim_eval *e, const vs_optim_point *pt)
+{
+    const double v = vs_optim_point_violation(e, pt);
+    if (v <= e->tol) {
+        if (!e->have_best || pt->f < e->best->f) {
+            vs_optim_point_copy(e->best, pt, e);
+            e->have_best = 1;
+        }
+        return;
+    }
+    if (pt->f < e->f_infeasible) {
+        e->f_infeasible = pt->f;
+        e->f_infeasible_violation = v;
+    }
+    if (!e->have_least || v < e->least_violation) {
+        vs_optim_point_copy(e->least, pt, e);
+        e->least_violation = v;
+        e->have_least = 1;
+    }
 }
 
 /* Evaluate `count` points xs through the batch callback (or one by one),
@@ -248,7 +313,7 @@ vs_status vs_optim_eval_point(vs_optim_eval *e, const double *x, int gradient,
     const vs_optim_problem *p = e->p;
     const int n = e->n, m = e->m, r = e->r;
     memcpy(pt->x, x, (size_t)n * sizeof *pt->x);
-    vs_optim_apply_floor(e, pt->x);
+    vs_optim_clip(e, pt->x);
     pt->has_gradient = 0;
     vs_status st;
     if (!gradient || p->gradient) {
@@ -263,6 +328,7 @@ vs_status vs_optim_eval_point(vs_optim_eval *e, const double *x, int gradient,
             pt->has_gradient = 1;
         }
         bound_rows(e, pt, gradient);
+        consider(e, pt);
         return VS_OK;
     }
     /* one batch: x, then x + s_k ΔX_k e_k */
@@ -273,12 +339,18 @@ vs_status vs_optim_eval_point(vs_optim_eval *e, const double *x, int gradient,
     for (int k = 0; k < n; k++) {
         double *xk = xs + (size_t)(k + 1) * n;
         memcpy(xk, pt->x, (size_t)n * sizeof *xk);
-        const double xv = pt->x[k];
-        const double h = p->fd_step > 0 ? p->fd_step : sqrt(DBL_EPSILON) * fmax(1.0, fabs(xv));
+        const double xv = pt->x[k], lo = e->lo[k], hi = e->hi[k];
+        double h = p->fd_step > 0 ? p->fd_step : sqrt(DBL_EPSILON) * fmax(1.0, fabs(xv));
         double s = 1.0;
-        if (p->upper && xv + h > p->upper[k] && xv - h >= p->floor)
-            s = -1.0;
-        volatile double moved = xv + s * h; /* the step as represented */
+        if (xv + h > hi) {
+            if (xv - h >= lo)
+                s = -1.0; /* backward: forward would leave the box */
+            else if (hi - xv >= xv - lo)
+                h = hi - xv; /* narrower than ΔX both ways: the roomier side */
+            else
+                s = -1.0, h = xv - lo;
+        }
+        volatile double moved = fmin(fmax(xv + s * h, lo), hi); /* the step as represented */
         xk[k] = moved;
         steps[k] = moved - xv;
     }
@@ -289,7 +361,7 @@ vs_status vs_optim_eval_point(vs_optim_eval *e, const double *x, int gradient,
         memcpy(pt->g, e->gs, (size_t)m * sizeof *pt->g);
         memcpy(pt->h, e->hs, (size_t)r * sizeof *pt->h);
         for (int k = 0; k < n; k++) {
-            const double inv = 1.0 / steps[k];
+            const double inv = steps[k] != 0 ? 1.0 / steps[k] : 0; /* lower = upper: fixed */
             pt->df[k] = (e->fs[k + 1] - e->fs[0]) * inv;
             for (int j = 0; j < m; j++)
                 pt->dg[(size_t)j * n + k] = (e->gs[(size_t)(k + 1) * m + j] - e->gs[j]) * inv;
@@ -302,6 +374,7 @@ vs_status vs_optim_eval_point(vs_optim_eval *e, const double *x, int gradient,
                 pt->dg[j] = 0;
         pt->has_gradient = 1;
         bound_rows(e, pt, 1);
+        consider(e, pt);
     }
     if (steps != step)
         free(steps);
@@ -316,6 +389,16 @@ double vs_optim_point_violation(const vs_optim_eval *e, const vs_optim_point *pt
     for (int j = 0; j < e->r; j++)
         v = fmax(v, fabs(pt->h[j]));
     return v;
+}
+
+void vs_optim_progress_best(const vs_optim_eval *e, vs_optim_progress_info *info)
+{
+    const vs_optim_point *b = e->have_best ? e->best : e->have_least ? e->least : NULL;
+    info->best_feasible = e->have_best;
+    info->best_x = b ? b->x : NULL;
+    info->best_f = b ? b->f : NAN;
+    info->best_violation = e->have_best ? vs_optim_point_violation(e, e->best)
+                                        : e->have_least ? e->least_violation : NAN;
 }
 
 /* ---- results --------------------------------------------------------------- */
@@ -390,6 +473,43 @@ void vs_optim_result_set_point(vs_optim_result *res, const vs_optim_eval *e,
     res->max_violation = vs_optim_point_violation(e, pt);
 }
 
+void vs_optim_result_finish(vs_optim_result *res, const vs_optim_eval *e,
+                            const vs_optim_point *last, int converged, const char *how)
+{
+    size_t len = 0;
+    const size_t size = sizeof res->reason;
+    if (e->end_point && last) {
+        vs_optim_result_set_point(res, e, last);
+        res->feasible = res->max_violation <= e->tol;
+        res->converged = converged && res->feasible;
+        snprintf(res->reason, size, "%s", how);
+        return;
+    }
+    res->feasible = e->have_best;
+    if (!e->have_best) {
+        if (e->have_least)
+            vs_optim_result_set_point(res, e, e->least);
+        res->converged = 0;
+        snprintf(res->reason, size,
+                 "no feasible point found (tolerance %g): the least infeasible point is "
+                 "returned, a constraint violated by %.3g; %s",
+                 e->tol, res->max_violation, how);
+        return;
+    }
+    vs_optim_result_set_point(res, e, e->best);
+    const double vlast = last ? vs_optim_point_violation(e, last) : 0;
+    res->converged = converged && vlast <= e->tol;
+    len = (size_t)snprintf(res->reason, size, "%s", how);
+    if (vlast > e->tol && len < size)
+        len += (size_t)snprintf(res->reason + len, size - len,
+                                ", but there a constraint is violated by %.3g: the best feasible "
+                                "point seen is returned", vlast);
+    if (e->f_infeasible < res->f && len < size)
+        snprintf(res->reason + len, size - len,
+                 "; points with f down to %.6g were evaluated but violated a constraint "
+                 "(by %.3g there)", e->f_infeasible, e->f_infeasible_violation);
+}
+
 /* ---- dispatch -------------------------------------------------------------- */
 
 const char *const vs_optim_method_names[] = {"lfopc",        "nlopt.slsqp",  "nlopt.ccsaq",
@@ -401,11 +521,35 @@ const char *vs_optim_method_list(void)
     return "lfopc, nlopt.slsqp, nlopt.ccsaq, nlopt.mma, nlopt.cobyla, nlopt.bobyqa, dynamic-q";
 }
 
-/* x0 outside the bounds is allowed here: LFOPC's bounds are penalty
- * constraints and it starts anywhere (HS21 starts outside its bounds); the
- * NLopt methods start from x0 moved into the bounds. The Lua binding, whose
- * users give bounds as a design range, refuses it. Below the floor is an
- * error: the floor is never crossed. */
+/* Every option a finite number in its range, named with its value (an
+ * infinite delta would hand NaN to the objective; see issue 13). */
+static vs_status check_options(const vs_optim_options *o, vs_error *err)
+{
+    const struct {
+        const char *name;
+        double value, min;
+        int open; /* 1: value > min; 0: value >= min */
+    } rules[] = {
+        {"delta", o->delta, 0, 1},         {"xmu", o->xmu, 0, 1},
+        {"xmumax", o->xmumax, 0, 1},       {"eps_x", o->eps_x, 0, 0},
+        {"eps_g", o->eps_g, 0, 0},         {"feasibility", o->feasibility, 0, 1},
+        {"max_steps", o->max_steps, 1, 0}, {"max_evaluations", (double)o->max_evaluations, 0, 0},
+    };
+    for (size_t i = 0; i < sizeof rules / sizeof *rules; i++) {
+        const double v = rules[i].value, lo = rules[i].min;
+        if (!isfinite(v) || (rules[i].open ? !(v > lo) : !(v >= lo)))
+            return vs_error_set(err, VS_ERR_INPUT,
+                                "optimiser options: %s = %g must be a finite number %s %g",
+                                rules[i].name, v, rules[i].open ? ">" : ">=", lo);
+    }
+    return VS_OK;
+}
+
+/* x0 outside the bounds is allowed here (HS21 starts outside its bounds):
+ * every method starts from x0 moved into the box, as the evaluation layer
+ * moves every point. The Lua binding, whose users give bounds as a design
+ * range, refuses it. Below the floor is an error: the floor is never
+ * crossed. */
 static vs_status check_problem(const vs_optim_problem *p, const double *x0,
                                const vs_optim_options *o, vs_error *err)
 {
@@ -415,8 +559,13 @@ static vs_status check_problem(const vs_optim_problem *p, const double *x0,
         return vs_error_set(err, VS_ERR_INPUT, "optimiser: negative constraint count");
     if (!p->eval)
         return vs_error_set(err, VS_ERR_INPUT, "optimiser: no evaluation function");
-    if (isnan(p->floor) || isnan(p->fd_step))
-        return vs_error_set(err, VS_ERR_INPUT, "optimiser: floor and fd_step must be numbers");
+    if (isnan(p->floor) || p->floor == INFINITY)
+        return vs_error_set(err, VS_ERR_INPUT,
+                            "optimiser: floor = %g must be a finite number (or -inf: none)", p->floor);
+    if (!isfinite(p->fd_step))
+        return vs_error_set(err, VS_ERR_INPUT,
+                            "optimiser: fd_step = %g must be a finite number (<= 0: relative)",
+                            p->fd_step);
     for (int k = 0; k < p->n; k++) {
         double lo = p->lower ? p->lower[k] : -INFINITY, hi = p->upper ? p->upper[k] : INFINITY;
         if (isnan(lo) || isnan(hi))
@@ -434,14 +583,7 @@ static vs_status check_problem(const vs_optim_problem *p, const double *x0,
             return vs_error_set(err, VS_ERR_INPUT, "variables[%d]: upper %g is below the floor %g",
                                 k + 1, hi, p->floor);
     }
-    if (!(o->delta > 0) || !(o->xmu > 0) || !(o->xmumax > 0) || !(o->eps_x >= 0) ||
-        !(o->eps_g >= 0) || o->max_steps < 1 || o->max_evaluations < 0 || !(o->feasibility > 0))
-        return vs_error_set(err, VS_ERR_INPUT,
-                            "optimiser options: delta = %g, xmu = %g, xmumax = %g and feasibility "
-                            "= %g must be > 0, eps_x = %g and eps_g = %g >= 0, max_steps = %d >= 1",
-                            o->delta, o->xmu, o->xmumax, o->feasibility, o->eps_x, o->eps_g,
-                            o->max_steps);
-    return VS_OK;
+    return check_options(o, err);
 }
 
 vs_status vs_optim_minimize(const char *method, const vs_optim_problem *p, const double *x0,

@@ -53,7 +53,8 @@
  *     particle cannot leave x_k and the phase ends there (on the demo
  *     study, a noisy ΔX = 0.05 gradient otherwise halved towards one point
  *     for the remaining 980 steps of phase 0).
- *  8. If phase 2 ends with a violation above options.feasibility, a few
+ *  8. If phase 2 ends with a violation above options.feasibility ×
+ *     VS_OPTIM_AIM (optim.h), a few
  *     Gauss–Newton projection steps x ← x − J⁺c onto the active set follow
  *     (the same gradients, one evaluation each); reported as phase 2 steps.
  * 10. Wall bounces: when F rises by more than 4 × the kinetic energy
@@ -63,10 +64,21 @@
  *     throws the particle a full δ back out: on HS12 and HS65 that was a
  *     limit cycle of 1000 steps. Such a step is treated as an interference
  *     with v_k/2 (not the kicked velocity) and Δt halved.
- *  9. The trajectory is held at the floor (optim.h): components below it
- *     are raised to it and their downward velocity is removed.
- * 11. At the floor, the force component into it is a wall's reaction
- *     (floor_reaction): not motion, and not counted in ‖∇F‖.
+ *  9. The trajectory is held inside the box [max(lower, floor), upper]
+ *     (optim.h): components beyond a wall are put on it and their velocity
+ *     into the wall is removed.
+ * 11. At a wall, the force component into it is the wall's reaction
+ *     (wall_reaction): not motion, and not counted in ‖∇F‖.
+ * 12. The bounds are walls, as the 2·ΔX floor is (9, 11), not the penalty
+ *     constraints of the thesis (A.5: bounds as g_j with exact gradients
+ *     in P). With penalties the trajectory crosses an active bound by
+ *     about |∂f/∂x|/2μ and is evaluated there (on the demo study with
+ *     bounds 0.12, 93 of 297 evaluations lay below 0.12, and phase 1 crept
+ *     along the bound for hundreds of steps); a simulation outside the
+ *     user's range may not even be meaningful. The bound rows stay in the
+ *     inequality set (always <= 0 now, so they never add to P or enter
+ *     the active set). Unlike the other deviations this holds with
+ *     options.literal too: it is the evaluation layer's guarantee.
  * Also: the velocity is scaled down so that no step exceeds δ even when Δt
  * was just magnified (the literal order limits before magnifying). */
 #include "optim_lfopc.h"
@@ -183,6 +195,7 @@ static vs_status report(lfopc *c, const vs_optim_point *pt, double F, double gno
         .method = "lfopc", .phase = c->phase, .step = c->step, .n = c->n, .x = pt->x,
         .f = pt->f, .F = F, .grad_norm = gnorm, .dt = dt,
         .max_violation = vs_optim_point_violation(&c->ev, pt), .evaluations = c->ev.evaluations};
+    vs_optim_progress_best(&c->ev, &info);
     if (c->o->keep_history) {
         vs_status st = vs_optim_result_add_step(c->res, &info, c->err);
         if (st != VS_OK)
@@ -236,35 +249,50 @@ static vs_status work_alloc(lfop_work *w, const lfopc *c, vs_error *err)
     return st;
 }
 
-/* Hold a new position at the floor (deviation 9): raise it, and drop the
- * velocity components that push further down. */
-/* Deviation 11: the floor is a wall. At it, the part of the force −∇F that
- * pushes into it is taken by the wall (a reaction), so it neither drives
- * the particle nor counts in the gradient-norm test. Without this, a design
- * variable whose penalised optimum lies below 2·ΔX (an active lower bound
- * with μ = 100 lets it sink by |∂f/∂x|/2μ) kept phase 0 running to
- * max_steps: the demo's seven-variable study spent 8 008 simulations there. */
-static void floor_reaction(const lfopc *c, const double *x, double *a)
+/* Deviations 11, 12: the floor and the bounds are walls. At one, the part
+ * of the force −∇F that pushes into it is taken by the wall (a reaction),
+ * so it neither drives the particle nor counts in the gradient-norm test.
+ * Without this, a design variable whose penalised optimum lies below 2·ΔX
+ * (an active lower bound with μ = 100 lets it sink by |∂f/∂x|/2μ) kept
+ * phase 0 running to max_steps: the demo's seven-variable study spent
+ * 8 008 simulations there. */
+static void wall_reaction(const lfopc *c, const double *x, double *a)
 {
-    const double fl = c->p->floor;
-    if (!(fl > -INFINITY))
-        return;
-    for (int i = 0; i < c->n; i++)
-        if (x[i] <= fl + 1e-12 * (1 + fabs(fl)) && a[i] < 0)
+    const double *lo = c->ev.lo, *hi = c->ev.hi;
+    for (int i = 0; i < c->n; i++) {
+        if (a[i] < 0 && x[i] <= lo[i] + 1e-12 * (1 + fabs(lo[i])))
             a[i] = 0;
+        if (a[i] > 0 && x[i] >= hi[i] - 1e-12 * (1 + fabs(hi[i])))
+            a[i] = 0;
+    }
 }
 
-static void hold_at_floor(const lfopc *c, double *x, double *v)
+/* Deviation 9: a new position beyond a wall is put on it, and the velocity
+ * component into the wall is dropped. */
+static void hold_in_box(const lfopc *c, double *x, double *v)
 {
-    const double fl = c->p->floor;
-    if (!(fl > -INFINITY))
-        return;
-    for (int i = 0; i < c->n; i++)
-        if (x[i] < fl) {
-            x[i] = fl;
+    const double *lo = c->ev.lo, *hi = c->ev.hi;
+    for (int i = 0; i < c->n; i++) {
+        if (x[i] < lo[i]) {
+            x[i] = lo[i];
             if (v[i] < 0)
                 v[i] = 0;
         }
+        if (x[i] > hi[i]) {
+            x[i] = hi[i];
+            if (v[i] > 0)
+                v[i] = 0;
+        }
+    }
+}
+
+/* F at pt and, into a, the force that drives the particle: −∇F less the
+ * walls' reactions. */
+static double force(const lfopc *c, const vs_optim_point *pt, double *a)
+{
+    double F = penalty(c, pt, a);
+    wall_reaction(c, pt->x, a);
+    return F;
 }
 
 /* One LFOP run from `start` (evaluated, with gradients), step limit delta,
@@ -278,7 +306,7 @@ static vs_status lfop_run(lfopc *c, lfop_work *w, const vs_optim_point *start, d
     vs_status st;
     vs_optim_point_copy(&w->cur, start, &c->ev);
     vs_optim_point_copy(&w->best, start, &c->ev);
-    double F = penalty(c, &w->cur, w->ak), Fbest = F, Fk = F;
+    double F = force(c, &w->cur, w->ak), Fbest = F, Fk = F;
     double an = vs_vec_norm(w->ak, n);
     *stop = STOP_NONE;
     if (an <= eps_g) {
@@ -323,7 +351,7 @@ static vs_status lfop_run(lfopc *c, lfop_work *w, const vs_optim_point *start, d
         }
         for (int i = 0; i < n; i++)
             w->xnew[i] = w->xk[i] + w->v[i] * dt;
-        hold_at_floor(c, w->xnew, w->v);
+        hold_in_box(c, w->xnew, w->v);
         int accepted_step = 1;
         for (;;) { /* step 8: gradient at the new point */
             st = evaluate(c, w->xnew, &w->trial, stop);
@@ -331,8 +359,7 @@ static vs_status lfop_run(lfopc *c, lfop_work *w, const vs_optim_point *start, d
                 goto done;
             c->step++;
             c->phase_steps++;
-            double Fn = penalty(c, &w->trial, w->anew);
-            floor_reaction(c, w->trial.x, w->anew);
+            double Fn = force(c, &w->trial, w->anew);
             double ann = vs_vec_norm(w->anew, n);
             for (int i = 0; i < n; i++)
                 w->vnew[i] = w->v[i] + w->anew[i] * dt;
@@ -391,7 +418,7 @@ static vs_status lfop_run(lfopc *c, lfop_work *w, const vs_optim_point *start, d
                 dt /= 2;
             if (interferences > j)
                 j = 1;
-            hold_at_floor(c, w->xnew, w->v);
+            hold_in_box(c, w->xnew, w->v);
             accepted_step = 0;
         }
     }
@@ -411,11 +438,11 @@ static vs_status lfop(lfopc *c, lfop_work *w, vs_optim_point *pt, double delta, 
     double d = delta, ex = eps_x;
     for (;;) {
         double *a = w->anew;
-        double F0 = penalty(c, pt, a);
+        double F0 = force(c, pt, a);
         vs_status st = lfop_run(c, w, pt, d, ex, pt, stop);
         if (st != VS_OK || c->o->literal || *stop != STOP_STEP || *restarts >= LFOP_RESTARTS)
             return st;
-        double F = penalty(c, pt, a), gn = vs_vec_norm(a, c->n);
+        double F = force(c, pt, a), gn = vs_vec_norm(a, c->n);
         if (gn <= c->o->eps_g)
             return VS_OK;
         if (*restarts > 0 && !(F < F0 - RESTART_GAIN * fmax(1.0, fabs(F0))))
@@ -436,7 +463,7 @@ static vs_status phase_start(lfopc *c, const vs_optim_point *pt, stop_kind *stop
     double *a = malloc((size_t)c->n * sizeof *a);
     if (!a)
         return vs_error_set(c->err, VS_ERR_MEMORY, "lfopc: out of memory");
-    double F = penalty(c, pt, a);
+    double F = force(c, pt, a);
     vs_status st = report(c, pt, F, vs_vec_norm(a, c->n), 0, stop);
     free(a);
     return st;
@@ -457,7 +484,7 @@ static void phase_summary(lfopc *c, const vs_optim_point *pt, double delta, long
     ph->evaluations = c->ev.evaluations - evals0;
     ph->mu = c->mu;
     ph->delta = delta;
-    ph->F = a ? penalty(c, pt, a) : NAN;
+    ph->F = a ? force(c, pt, a) : NAN;
     ph->grad_norm = a ? vs_vec_norm(a, c->n) : NAN;
     ph->f = pt->f;
     ph->max_violation = vs_optim_point_violation(&c->ev, pt);
@@ -520,7 +547,7 @@ static vs_status project(lfopc *c, lfop_work *w, vs_optim_point *pt, stop_kind *
     }
     for (int it = 0; it < 10 && *stop == STOP_NONE; it++) {
         double viol = vs_optim_point_violation(&c->ev, pt);
-        if (viol <= c->o->feasibility)
+        if (viol <= c->o->feasibility * VS_OPTIM_AIM)
             break;
         int nc = 0;
         for (int j = 0; j < c->r; j++) {
@@ -551,7 +578,7 @@ static vs_status project(lfopc *c, lfop_work *w, vs_optim_point *pt, stop_kind *
         c->step++;
         c->phase_steps++;
         double *a = w->anew;
-        double F = penalty(c, &w->trial, a);
+        double F = force(c, &w->trial, a);
         st = report(c, &w->trial, F, vs_vec_norm(a, n), 0, stop);
         if (st != VS_OK)
             break;
@@ -572,7 +599,7 @@ vs_status vs_optim_lfopc(const vs_optim_problem *p, const double *x0, const vs_o
                          vs_optim_result *res, vs_error *err)
 {
     lfopc c = {.p = p, .o = o, .res = res, .n = p->n, .r = p->r, .err = err};
-    vs_status st = vs_optim_eval_init(&c.ev, p, o->max_evaluations, err);
+    vs_status st = vs_optim_eval_init(&c.ev, p, o, err);
     if (st != VS_OK)
         return st;
     c.mb = c.ev.mb;
@@ -677,17 +704,12 @@ vs_status vs_optim_lfopc(const vs_optim_problem *p, const double *x0, const vs_o
         }
     }
 
-    vs_optim_result_set_point(res, &c.ev, &pt);
-    res->converged = (stop == STOP_GRADIENT || stop == STOP_STEP) &&
-                     res->max_violation <= o->feasibility;
+    char how[VS_ERROR_MSG_MAX];
     if (stop == STOP_LIMIT)
-        snprintf(res->reason, sizeof res->reason, "phase %d: %.140s", c.phase, c.limit_message);
-    else if ((stop == STOP_GRADIENT || stop == STOP_STEP) && !res->converged)
-        snprintf(res->reason, sizeof res->reason,
-                 "phase %d: %s, but a constraint is violated by %.3g", c.phase, stop_text(stop),
-                 res->max_violation);
+        snprintf(how, sizeof how, "phase %d: %.140s", c.phase, c.limit_message);
     else
-        snprintf(res->reason, sizeof res->reason, "phase %d: %s", c.phase, stop_text(stop));
+        snprintf(how, sizeof how, "phase %d: %s", c.phase, stop_text(stop));
+    vs_optim_result_finish(res, &c.ev, &pt, stop == STOP_GRADIENT || stop == STOP_STEP, how);
 out:
     res->evaluations = c.ev.evaluations;
     res->gradients = c.ev.gradients;

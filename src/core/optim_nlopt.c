@@ -4,11 +4,11 @@
  * NLopt asks for f and for each constraint group separately, usually at the
  * same x: one cached point (x, values, gradients) serves them all, so one
  * point costs one evaluation (or one FD batch) however many callbacks ask.
- * Bounds go to NLopt as bounds, raised to the problem's floor; the floor is
+ * Bounds go to NLopt as bounds, raised to the problem's floor; the box is
  * applied again in the evaluation layer, so no point is ever evaluated
- * below it. The result is the best point seen (feasible within
- * options.feasibility first, then lowest f), which is NLopt's own answer
- * whenever NLopt returns normally. Stopping: xtol_abs = eps_x·1e-3 (NLopt's
+ * outside it. The result is the evaluation layer's answer (the best
+ * feasible point seen, optim_fd.c), which is NLopt's own answer whenever
+ * NLopt returns normally and its answer is feasible. Stopping: xtol_abs = eps_x·1e-3 (NLopt's
  * x tolerance is on the step, which is much finer than LFOP's εx on its
  * leap-frog step), ftol_rel = 1e-12, constraint tolerance 1e-8, and the
  * evaluation limit. */
@@ -26,9 +26,8 @@ typedef struct nl_ctx {
     vs_optim_result *res;
     const char *method;
     vs_optim_eval ev;
-    vs_optim_point cache, best;
-    int have_cache, have_best;
-    double best_viol;
+    vs_optim_point cache;
+    int have_cache;
     nlopt_opt opt;
     vs_status st;
     vs_error err;
@@ -40,27 +39,6 @@ static double violation_of(nl_ctx *c, const vs_optim_point *pt)
     return vs_optim_point_violation(&c->ev, pt);
 }
 
-/* Is a better than the best so far? Feasible beats infeasible; among
- * feasible, lower f; among infeasible, lower violation. */
-static void consider_best(nl_ctx *c, const vs_optim_point *pt)
-{
-    double v = violation_of(c, pt), tol = c->o->feasibility;
-    int better;
-    if (!c->have_best)
-        better = 1;
-    else if ((v <= tol) != (c->best_viol <= tol))
-        better = v <= tol;
-    else if (v <= tol)
-        better = pt->f < c->best.f;
-    else
-        better = v < c->best_viol;
-    if (better) {
-        vs_optim_point_copy(&c->best, pt, &c->ev);
-        c->best_viol = v;
-        c->have_best = 1;
-    }
-}
-
 /* The point x in the cache, with gradients when asked; 0 on success. */
 static int ensure(nl_ctx *c, const double *x, int gradient)
 {
@@ -69,7 +47,7 @@ static int ensure(nl_ctx *c, const double *x, int gradient)
     const int n = c->p->n;
     double *xf = c->ev.xc;
     memcpy(xf, x, (size_t)n * sizeof *xf);
-    vs_optim_apply_floor(&c->ev, xf);
+    vs_optim_clip(&c->ev, xf);
     if (c->have_cache && memcmp(xf, c->cache.x, (size_t)n * sizeof *xf) == 0 &&
         (c->cache.has_gradient || !gradient))
         return 0;
@@ -84,7 +62,6 @@ static int ensure(nl_ctx *c, const double *x, int gradient)
         return -1;
     }
     c->have_cache = 1;
-    consider_best(c, &c->cache);
     /* one progress step per gradient (gradient methods) or per point */
     int gradient_method = strcmp(c->method, "nlopt.cobyla") != 0 &&
                           strcmp(c->method, "nlopt.bobyqa") != 0;
@@ -100,6 +77,7 @@ static int ensure(nl_ctx *c, const double *x, int gradient)
                                        .F = c->cache.f, .grad_norm = gn, .dt = 0,
                                        .max_violation = violation_of(c, &c->cache),
                                        .evaluations = c->ev.evaluations};
+        vs_optim_progress_best(&c->ev, &info);
         if (c->o->keep_history) {
             vs_status s2 = vs_optim_result_add_step(c->res, &info, &c->err);
             if (s2 != VS_OK) {
@@ -200,7 +178,7 @@ vs_status vs_optim_nlopt(const char *method, const vs_optim_problem *p, const do
     c.res = res;
     c.method = method;
     c.st = VS_OK;
-    vs_status st = vs_optim_eval_init(&c.ev, p, o->max_evaluations, err);
+    vs_status st = vs_optim_eval_init(&c.ev, p, o, err);
     if (st != VS_OK)
         return st;
     const int n = p->n;
@@ -210,8 +188,7 @@ vs_status vs_optim_nlopt(const char *method, const vs_optim_problem *p, const do
     double *tol_h = malloc((size_t)(p->r ? p->r : 1) * sizeof *tol_h);
     nlopt_opt local = NULL;
     if (!lo || !hi || !x || !tol_g || !tol_h ||
-        vs_optim_point_alloc(&c.cache, &c.ev, err) != VS_OK ||
-        vs_optim_point_alloc(&c.best, &c.ev, err) != VS_OK) {
+        vs_optim_point_alloc(&c.cache, &c.ev, err) != VS_OK) {
         st = vs_error_set(err, VS_ERR_MEMORY, "%s: out of memory", method);
         goto out;
     }
@@ -253,21 +230,23 @@ vs_status vs_optim_nlopt(const char *method, const vs_optim_problem *p, const do
         st = c.st;
         goto out;
     }
-    if (!c.have_best) {
+    if (!c.ev.have_best && !c.ev.have_least) {
         st = vs_error_set(err, VS_ERR_NOCONVERGE, "%s: %s before any evaluation", method,
                           c.limit ? c.err.message : nlopt_result_to_string(r));
         goto out;
     }
-    vs_optim_result_set_point(res, &c.ev, &c.best);
     res->stopped = c.user_stop;
-    res->converged = r > 0 && r != NLOPT_MAXEVAL_REACHED && r != NLOPT_MAXTIME_REACHED &&
-                     !c.limit && !c.user_stop && res->max_violation <= o->feasibility;
+    char how[VS_ERROR_MSG_MAX];
     if (c.limit)
-        snprintf(res->reason, sizeof res->reason, "%.150s", c.err.message);
+        snprintf(how, sizeof how, "%.150s", c.err.message);
     else if (c.user_stop)
-        snprintf(res->reason, sizeof res->reason, "stopped by the progress callback");
+        snprintf(how, sizeof how, "stopped by the progress callback");
     else
-        snprintf(res->reason, sizeof res->reason, "NLopt: %s", nlopt_result_to_string(r));
+        snprintf(how, sizeof how, "NLopt: %s", nlopt_result_to_string(r));
+    vs_optim_result_finish(res, &c.ev, NULL,
+                           r > 0 && r != NLOPT_MAXEVAL_REACHED && r != NLOPT_MAXTIME_REACHED &&
+                               !c.limit && !c.user_stop,
+                           how);
     res->n_phases = 1;
     vs_optim_phase *ph = &res->phases[0];
     memset(ph, 0, sizeof *ph);
@@ -284,7 +263,6 @@ out:
     if (local)
         nlopt_destroy(local);
     vs_optim_point_free(&c.cache);
-    vs_optim_point_free(&c.best);
     vs_optim_eval_free(&c.ev);
     free(lo);
     free(hi);

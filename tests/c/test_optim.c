@@ -81,7 +81,7 @@ typedef struct outcome {
     int ok, pass, alt;
     double f, error, violation;
     long evaluations;
-    char reason[160];
+    char reason[400];
 } outcome;
 
 static outcome run(const hs_problem *pb, const char *method, int analytic,
@@ -256,7 +256,7 @@ static void test_fd(void)
     p.fd_step = 0.05;
     vs_optim_eval ev;
     vs_error err;
-    CHECK(vs_optim_eval_init(&ev, &p, 0, &err) == VS_OK);
+    CHECK(vs_optim_eval_init(&ev, &p, NULL, &err) == VS_OK);
     CHECK(ev.mb == 4);
     vs_optim_point pt;
     CHECK(vs_optim_point_alloc(&pt, &ev, &err) == VS_OK);
@@ -275,6 +275,8 @@ static void test_fd(void)
     /* the floor: never evaluated below it, the point held there */
     p.floor = 0.1;
     u.floor = 0.1;
+    vs_optim_eval_free(&ev); /* the box is fixed when the layer is made */
+    CHECK(vs_optim_eval_init(&ev, &p, NULL, &err) == VS_OK);
     double xb[2] = {0.02, 0.15};
     CHECK(vs_optim_eval_point(&ev, xb, 1, &pt, &err) == VS_OK);
     CHECK(pt.x[0] == 0.1);
