@@ -8,15 +8,20 @@
 --                   min = 0.12, max = 5, start = 1, name = "compression" }, ... },
 --   objective = function(runs, x) return number end,       -- runs[i] / runs[name]
 --            | criteria = { { numbers = {1, 2, 3, 4}, weight = 0.25, abs = true }, ... },
---   constraints = { function(runs, x) return g end, ... },  -- g <= 0 (e.g. peak tyre force)
+--   constraints = { { channel = "axle1.deflection", stat = "absmax", max = 0.030 },  -- scaled:
+--                   { criterion = 33, max = 110e3, scenario = "name" | k },      -- value/limit - 1
+--                   function(runs, x) return g end, ... },  -- g <= 0 as given (vehsim.constraint)
 --   equilibrium = "equal_springs_reset_bumpstops",          -- for every scenario
 --   method = "lfopc" | "dynamic-q" | "nlopt.slsqp" | ...,
 --   options = { dx = 0.05 (ΔX), max_step = 1 (δ), eps_x =, eps_g =, xmu =, xmumax =,
---               max_steps = 1000, max_evaluations = 0 (NLopt methods: 2 000) },
+--               max_steps = 1000, max_evaluations = 0 (NLopt methods: 2 000),
+--               feasibility = 1e-4 (a point is feasible when every g <= it) },
 --   output = "out/opt", resume = false, progress = nil (on when stderr is a terminal),
 --   workers = nil (all cores) }
 --  -> { x =, f =, baseline_f =, vehicle = optimised copy, history = { rows }, simulations =,
 --       result = the optimiser's result, output = dir }
+-- x is the best FEASIBLE point evaluated (result.feasible; when no point met
+-- every constraint, the least infeasible one and result.converged = false).
 --
 -- Design variables multiply baseline parameters (thesis 2.54): a variable's
 -- links are parameter paths or legacy numbers, "axle*" standing for every
@@ -41,6 +46,7 @@ local files = require "vehsim.files"
 local legacy = require "vehsim.legacy"
 local lfs = require "lfs"
 local minimize = require "vehsim.minimize"
+local constraint = require "vehsim.constraint"
 
 -- the `vs` namespace, looked up when a study runs (it is being built while
 -- this module loads)
@@ -307,7 +313,55 @@ end
 local STUDY_FIELDS = set { "vehicle", "scenarios", "variables", "objective", "criteria", "constraints",
                            "equilibrium", "method", "options", "output", "resume", "progress", "workers" }
 local OPTION_NAMES = { dx = "fd_step", max_step = "delta", eps_x = "eps_x", eps_g = "eps_g", xmu = "xmu",
-                       xmumax = "xmumax", max_steps = "max_steps", max_evaluations = "max_evaluations" }
+                       xmumax = "xmumax", max_steps = "max_steps", max_evaluations = "max_evaluations",
+                       feasibility = "feasibility" }
+local STUDY_NAME = {}
+for study_name, core_name in pairs(OPTION_NAMES) do STUDY_NAME[core_name] = study_name end
+
+-- The core checks every option and names it as the core does (delta,
+-- fd_step): say it as the study does (max_step, dx).
+local function study_option_names(message)
+  local function name(core_name) return "options." .. (STUDY_NAME[core_name] or core_name) .. " =" end
+  return (message:gsub("optimiser option ([%w_]+) =", name):gsub("options%.([%w_]+) =", name))
+end
+
+-- A variable that cannot act is refused, one that may not act everywhere is
+-- warned about (issue 13: both "converged" at X = 1 after 2 simulations):
+-- a parameter that is 0 in the baseline stays 0 at baseline × X, and the
+-- spring preloads are set by the equilibrium (equal spring forces, the
+-- bump-stop reset) before every run, whatever X made them.
+local RESETS_PRELOADS = { equal_springs_reset_bumpstops = true, equal_springs = true, reset_bumpstops = true }
+
+local function check_variables_act(vars, scenarios)
+  for k, var in ipairs(vars) do
+    local dead = {}
+    for j, path in ipairs(var.paths) do
+      if var.base[j] == 0 then
+        dead[#dead + 1] = path .. " (0 in the baseline)"
+      elseif path:match "^axle%d+%.spring%.initial$" then
+        local reset = {}
+        for _, s in ipairs(scenarios) do
+          local eq = s.options.equilibrium or "equal_springs_reset_bumpstops" -- the simulation's default
+          if RESETS_PRELOADS[eq] then reset[#reset + 1] = s.name end
+        end
+        if #reset == #scenarios then
+          dead[#dead + 1] = path .. " (set by the equilibrium '" .. (scenarios[1].options.equilibrium or
+                                     "equal_springs_reset_bumpstops") .. "' before every run)"
+        elseif #reset > 0 then
+          io.stderr:write(string.format("optimise: warning: variables[%d] (%s): %s is set by the equilibrium " ..
+                                        "in scenario(s) %s, so X does not act there\n", k, var.name, path,
+                                        table.concat(reset, ", ")))
+        end
+      end
+    end
+    if #dead == #var.paths then
+      fail("variables[%d] (%s) cannot act: %s; baseline × X never changes it", k, var.name, table.concat(dead, ", "))
+    elseif #dead > 0 then
+      io.stderr:write(string.format("optimise: warning: variables[%d] (%s) does not act on %s\n", k, var.name,
+                                    table.concat(dead, ", ")))
+    end
+  end
+end
 
 function M.optimise(study)
   if type(study) ~= "table" then fail("expected a table { vehicle =, scenarios =, variables =, ... }") end
@@ -319,17 +373,20 @@ function M.optimise(study)
   for key in pairs(opts) do
     if not OPTION_NAMES[key] then
       fail("options: unknown option '%s' (dx = ΔX, the finite-difference step; max_step = δ, LFOP's " ..
-           "largest step; eps_x, eps_g, xmu, xmumax, max_steps, max_evaluations)", tostring(key))
+           "largest step; eps_x, eps_g, xmu, xmumax, max_steps, max_evaluations, feasibility)", tostring(key))
     end
   end
   local dx = opts.dx or 0.05
-  if type(dx) ~= "number" or dx <= 0 then fail("options.dx (ΔX) must be > 0") end
+  if type(dx) ~= "number" or not (dx > 0 and dx < math.huge) then
+    fail("options.dx (ΔX) = %s must be a finite number > 0", tostring(dx))
+  end
   local method = study.method or "lfopc"
   local known = false
   for _, m in ipairs(core.optim.methods) do known = known or m == method end
   if not known then fail("method '%s': one of %s", tostring(method), table.concat(core.optim.methods, ", ")) end
   local vars = parse_variables(study.variables, v, dx)
   local scenarios = parse_scenarios(study.scenarios, study)
+  check_variables_act(vars, scenarios)
   local objective
   if study.objective and study.criteria then fail("give objective or criteria, not both") end
   if study.criteria then
@@ -339,12 +396,7 @@ function M.optimise(study)
   else
     fail("objective must be a function of the runs (or give criteria)")
   end
-  local constraints = {}
-  for j, c in ipairs(study.constraints or {}) do
-    local fn = type(c) == "table" and c[1] or c
-    if type(fn) ~= "function" then fail("constraints[%d] must be a function of the runs (g <= 0)", j) end
-    constraints[j] = { fn = fn, name = type(c) == "table" and c.name or ("C" .. j) }
-  end
+  local constraints = constraint.parse(study.constraints, scenarios, fail)
   if type(study.output) ~= "string" or study.output == "" then fail("output must be a directory path") end
   local dir = study.output
   if study.workers then V().workers(study.workers) end
@@ -438,6 +490,17 @@ function M.optimise(study)
   local ctx = { vehicle = v, vars = vars, scenarios = scenarios, objective = objective,
                 constraints = constraints, label = "optimise" }
 
+  -- lfopc.grf (thesis §4.1.6): F; the number of F(i); "weight value" pairs; n; X
+  local function grf_record(file, F, terms, x)
+    terms = terms or { { weight = 1, value = F } }
+    local rec = { string.format("%.7E", F), tostring(#terms) }
+    for _, term in ipairs(terms) do rec[#rec + 1] = string.format("%.7E %.7E", term.weight, term.value) end
+    rec[#rec + 1] = tostring(#x)
+    for k = 1, #x do rec[#rec + 1] = string.format("%.7E", x[k]) end
+    file:write(table.concat(rec, "\n"), "\n")
+    file:flush()
+  end
+
   local function batch(points)
     local out, todo, fresh = {}, {}, {}
     for i, x in ipairs(points) do
@@ -455,7 +518,7 @@ function M.optimise(study)
     simulations = simulations + #fresh * #scenarios
     for t, i in ipairs(todo) do
       local x, F, g, terms = points[i], results[t].f, results[t].g, results[t].terms
-      out[i] = { f = F, g = g }
+      out[i] = { f = F, g = g, terms = terms }
       local key = hexs(x)
       cache[key] = out[i]
       evaluations = evaluations + 1
@@ -468,28 +531,25 @@ function M.optimise(study)
       rows[#rows + 1] = line
       history:write(line, "\n")
       history:flush()
-      -- lfopc.grf (thesis §4.1.6): F; the number of F(i); "weight value" pairs; n; X
-      terms = terms or { { weight = 1, value = F } }
-      local rec = { string.format("%.7E", F), tostring(#terms) }
-      for _, term in ipairs(terms) do rec[#rec + 1] = string.format("%.7E %.7E", term.weight, term.value) end
-      rec[#rec + 1] = tostring(#x)
-      for k = 1, #x do rec[#rec + 1] = string.format("%.7E", x[k]) end
-      grf:write(table.concat(rec, "\n"), "\n")
-      grf:flush()
+      grf_record(grf, F, terms, x)
     end
     return out
   end
 
-  -- progress on stderr, a line per optimiser step: phase, step, F, gradient
-  -- norm, simulations, wall time and rate (an iterative method has no honest
-  -- ETA: max_steps bounds each phase)
+  -- progress on stderr, a line per optimiser step: phase, step, F here, the
+  -- answer so far (the best feasible F and its X, or the least violation
+  -- while nothing is feasible), gradient norm, simulations, wall time and
+  -- rate (an iterative method has no honest ETA: max_steps bounds each phase)
   local function report(info)
     if not progress then return end
     local elapsed = V().wall_clock() - t0
     local whole = math.floor(elapsed)
-    io.stderr:write(string.format("[%s] phase %d step %d  F = %.6g  |grad F| = %.3g  simulations %d%s  " ..
+    local answer = not info.best_x and ""
+      or info.best_feasible and string.format("  best feasible F = %.6g at %s", info.best_f, show_x(info.best_x))
+      or string.format("  no feasible point yet (least violation %.3g)", info.best_violation)
+    io.stderr:write(string.format("[%s] phase %d step %d  F = %.6g%s  |grad F| = %.3g  simulations %d%s  " ..
                                   "elapsed %d:%02d  %.0f simulations/min\n", info.method, info.phase, info.step,
-                                  info.f, info.grad_norm, simulations,
+                                  info.f, answer, info.grad_norm, simulations,
                                   cached_hits > 0 and string.format(" (+%d from the checkpoint)", cached_hits) or "",
                                   whole // 60, whole % 60, elapsed > 0 and simulations * 60 / elapsed or 0))
   end
@@ -508,9 +568,13 @@ function M.optimise(study)
     method = method, options = core_opts, progress = report,
   })
   history:close()
+  if ok then -- the last record is the answer (its F and X), as in lfopc.out
+    local answer = cache[hexs(result.x)]
+    grf_record(grf, result.f, answer and answer.terms, result.x)
+  end
   grf:close()
   if not ok then
-    local message = tostring(result)
+    local message = study_option_names(tostring(result))
     manifest.status = message:find("interrupted", 1, true) and "interrupted" or "failed"
     manifest.error = message
     manifest.finished = os.date("!%Y-%m-%dT%H:%M:%SZ")
@@ -534,11 +598,11 @@ function M.optimise(study)
   manifest.simulations = simulations
   manifest.evaluations = evaluations
   manifest.result = { x = result.x, f = result.f, baseline_f = baseline_f, converged = result.converged,
-                      reason = result.reason }
+                      feasible = result.feasible, reason = result.reason, constraints = result.inequality }
   write_manifest()
   local best = { x = result.x, f = result.f, baseline_f = baseline_f, vehicle = best_vehicle, history = rows,
                  simulations = simulations, evaluations = evaluations, result = result, output = dir,
-                 variables = vars, scenarios = scenarios }
+                 variables = vars, scenarios = scenarios, objective = objective, constraints = constraints }
   M.write_plots(best, v)
   setmetatable(best, M.Best)
   -- the final comparison: baseline vs optimum on every scenario (Table 4.3 report)
@@ -557,8 +621,14 @@ function M.Best.__tostring(b)
   for k, var in ipairs(b.variables) do xs[k] = string.format("%s = %.4f", var.name, b.x[k]) end
   local change = b.baseline_f and string.format(" (baseline %.4g, %+.1f %%)", b.baseline_f,
                                                   100 * (b.f - b.baseline_f) / math.abs(b.baseline_f)) or ""
-  return string.format("optimum F = %.4g%s at %s; %d simulations; %s", b.f, change, table.concat(xs, ", "),
-                       b.simulations, b.result.converged and "converged" or "not converged: " .. b.result.reason)
+  local cons = {}
+  for j, c in ipairs(b.constraints or {}) do cons[j] = constraint.describe(c, b.result.inequality[j]) end
+  local r = b.result
+  return string.format("%s F = %.4g%s at %s; %d simulations%s; %s (%s)",
+                       r.feasible == false and "NO FEASIBLE POINT FOUND: least infeasible point" or "optimum",
+                       b.f, change, table.concat(xs, ", "), b.simulations,
+                       #cons > 0 and "; " .. table.concat(cons, "; ") or "",
+                       r.converged and "converged" or "NOT converged", r.reason)
 end
 
 -- history rows back to numbers: evaluation index, x values, F
@@ -581,8 +651,8 @@ function M.write_plots(best, baseline_vehicle)
   local dir, n = best.output, #best.variables
   local ev, xs, fs = parse_rows(best.history, n)
   local ok, err = pcall(function()
-    V().plot.xy { file = dir .. "/convergence.png", title = "Objective per simulation (thesis Fig. 4.3)",
-                 xlabel = "evaluation", ylabel = "objective F",
+    V().plot.xy { file = dir .. "/convergence.png", title = "The study's objective per simulation (thesis Fig. 4.3)",
+                 xlabel = "evaluation (finite-difference points included)", ylabel = "study objective F",
                  series = { { x = ev, y = fs, title = "F", style = "linespoints" } } }
     local series = {}
     for k, var in ipairs(best.variables) do series[k] = { x = ev, y = xs[k], title = var.name, style = "lines" } end
@@ -613,16 +683,59 @@ function M.write_plots(best, baseline_vehicle)
   if not ok then io.stderr:write("optimise: plots not written: ", tostring(err), "\n") end
 end
 
--- Baseline vs optimum on every scenario: the Table 4.3 report side by side,
--- written to DIR/compare_<k>.{csv,txt}; returns the comparisons.
+-- The study's own objective and constraints for the baseline (X = 1) and the
+-- optimum, from one run of each on every scenario: lines of text and CSV
+-- rows (channel,unit,statistic,baseline,optimum,change_percent).
+local function study_rows(best, runs_a, runs_b)
+  local ones = {}
+  for k = 1, #best.variables do ones[k] = 1 end
+  local function pct(a, b) return a ~= 0 and 100 * (b - a) / math.abs(a) or 0 / 0 end
+  local fa, fb = best.objective(runs_a, ones), best.objective(runs_b, best.x)
+  local text = { string.format("%-40s %14s %14s %9s", "the study (all scenarios)", "baseline", "optimum", "%"),
+                 string.format("%-40s %14.6g %14.6g %9.1f", "study objective F", fa, fb, pct(fa, fb)) }
+  local csv = { table.concat({ "study objective F", "", "study", string.format("%.10g", fa), string.format("%.10g", fb),
+                               string.format("%.4g", pct(fa, fb)) }, ",") }
+  for j, c in ipairs(best.constraints or {}) do
+    local ga, gb = c.fn(runs_a, ones), c.fn(runs_b, best.x)
+    local label = c.value and string.format("%s (%s %.6g)", c.what, c.sense, c.limit) or c.name .. " g"
+    local va, vb = c.value and c.value(ga) or ga, c.value and c.value(gb) or gb
+    text[#text + 1] = string.format("%-40s %14.6g %14.6g %9.1f", "constraint " .. j .. ": " .. label, va, vb, pct(va, vb))
+    text[#text + 1] = string.format("%-40s %14.4g %14.4g", "  scaled g (<= 0 feasible)", ga, gb)
+    csv[#csv + 1] = table.concat({ '"constraint ' .. j .. ": " .. label:gsub('"', "'") .. '"', "", "study",
+                                   string.format("%.10g", va), string.format("%.10g", vb),
+                                   string.format("%.4g", pct(va, vb)) }, ",")
+    csv[#csv + 1] = table.concat({ '"constraint ' .. j .. ' g"', "", "study_scaled", string.format("%.10g", ga),
+                                   string.format("%.10g", gb), "" }, ",")
+  end
+  text[#text + 1] = "(the \"objective\" row of the VDV table below is the thesis's mean of four VDVs, not the study's)"
+  return text, csv
+end
+
+-- Baseline vs optimum on every scenario: the study's own objective and
+-- constraints first, then the Table 4.3 report side by side, written to
+-- DIR/compare_<k>.{csv,txt}; returns the comparisons.
 function M.Best:compare(baseline_vehicle)
-  local out = {}
+  local out, runs_a, runs_b = {}, {}, {}
   for k, s in ipairs(self.scenarios) do
-    local a = V().simulate(baseline_vehicle, s.route, s.options)
-    local b = V().simulate(self.vehicle, s.route, s.options)
-    local c = V().report.compare(a, b, { titles = { "baseline", "optimum" } })
-    c:write(string.format("%s/compare_%d", self.output, k))
-    out[k] = c
+    runs_a[k] = V().simulate(baseline_vehicle, s.route, s.options)
+    runs_b[k] = V().simulate(self.vehicle, s.route, s.options)
+    runs_a[s.name], runs_b[s.name] = runs_a[k], runs_b[k]
+    out[k] = V().report.compare(runs_a[k], runs_b[k], { titles = { "baseline", "optimum" } })
+  end
+  local text, csv = study_rows(self, runs_a, runs_b)
+  for k, c in ipairs(out) do
+    local base = string.format("%s/compare_%d", self.output, k)
+    c:write(base)
+    -- the study's rows before the thesis's table, in both files
+    local f = io.open(base .. ".csv")
+    local head, rest = f:read "l", f:read "a"
+    f:close()
+    files.write(base .. ".csv", function(w) w:write(head, "\n", table.concat(csv, "\n"), "\n", rest) end)
+    f = io.open(base .. ".txt")
+    local table_text = f:read "a"
+    f:close()
+    files.write(base .. ".txt", function(w) w:write(table.concat(text, "\n"), "\n\n", table_text) end)
+    c.study = text
   end
   return out
 end

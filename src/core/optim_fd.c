@@ -539,7 +539,7 @@ static vs_status check_options(const vs_optim_options *o, vs_error *err)
         const double v = rules[i].value, lo = rules[i].min;
         if (!isfinite(v) || (rules[i].open ? !(v > lo) : !(v >= lo)))
             return vs_error_set(err, VS_ERR_INPUT,
-                                "optimiser options: %s = %g must be a finite number %s %g",
+                                "optimiser option %s = %g must be a finite number %s %g",
                                 rules[i].name, v, rules[i].open ? ">" : ">=", lo);
     }
     return VS_OK;

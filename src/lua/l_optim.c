@@ -10,7 +10,11 @@
  *       batch = nil | function(points) return { {f =, g = {...}, h = {...}}, ... } end,
  *       constraints = { inequality = m, equality = r } (with batch and no f) }
  *   -> { x, f, evaluations, gradients, constraints, inequality, equality,
- *        max_violation, converged, stopped, reason, method, history, phases }
+ *        max_violation, feasible, converged, stopped, reason, method, history, phases }
+ * x is the best feasible point evaluated (feasible = true), or when none was
+ * the least infeasible one (feasible = false, reason "no feasible point
+ * found"). The progress table also carries best_x, best_f, best_violation,
+ * best_feasible: the answer so far.
  *
  * The Lua functions run on the main thread: this binding's batch callback
  * is the core's default, one point after another. Lua errors inside the
@@ -21,6 +25,7 @@
  * √ε·max(1, |x|) (smooth Lua functions); the vehicle layer passes the
  * thesis's 0.05 and its floor. */
 #include <float.h>
+#include <limits.h>
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -295,6 +300,16 @@ static int lua_progress(void *user, const vs_optim_progress_info *info)
     push_step(L, &step, info->n);
     lua_pushstring(L, info->method);
     lua_setfield(L, -2, "method");
+    if (info->best_x) { /* the answer so far (optim.h) */
+        push_x(L, info->best_x, info->n);
+        lua_setfield(L, -2, "best_x");
+        lua_pushnumber(L, info->best_f);
+        lua_setfield(L, -2, "best_f");
+        lua_pushnumber(L, info->best_violation);
+        lua_setfield(L, -2, "best_violation");
+        lua_pushboolean(L, info->best_feasible);
+        lua_setfield(L, -2, "best_feasible");
+    }
     if (lua_pcall(L, 1, 1, 0) != LUA_OK) {
         lua_setfield(L, LUA_REGISTRYINDEX, ERR_KEY);
         lp->failed = 1;
@@ -362,6 +377,21 @@ static double option(lua_State *L, int opts, const char *key, double dflt)
     return opts ? vs_lua_opt_number_field(L, opts, key, dflt, "minimize") : dflt;
 }
 
+/* An integer option in [lo, hi], checked before the C cast (max_steps =
+ * 1e300 became -2147483648); the core checks the rest of every option. */
+static double integer_option(lua_State *L, int opts, const char *key, double dflt, double lo,
+                             double hi)
+{
+    double v = option(L, opts, key, dflt);
+    if (!(v >= lo && v <= hi) || v != floor(v)) {
+        char msg[200]; /* lua_pushfstring has no %g */
+        snprintf(msg, sizeof msg, "minimize: options.%s = %g must be an integer from %.0f to %.0f",
+                 key, v, lo, hi);
+        vs_lua_error(L, "%s", msg);
+    }
+    return v;
+}
+
 static void push_result(lua_State *L, const vs_optim_result *res)
 {
     lua_createtable(L, 0, 16);
@@ -391,6 +421,8 @@ static void push_result(lua_State *L, const vs_optim_result *res)
     lua_setfield(L, -2, "max_violation");
     lua_pushboolean(L, res->converged);
     lua_setfield(L, -2, "converged");
+    lua_pushboolean(L, res->feasible);
+    lua_setfield(L, -2, "feasible");
     lua_pushboolean(L, res->stopped);
     lua_setfield(L, -2, "stopped");
     lua_pushstring(L, res->reason);
@@ -523,8 +555,8 @@ static int l_minimize(lua_State *L)
     o.xmumax = option(L, opts, "xmumax", o.xmumax);
     o.eps_x = option(L, opts, "eps_x", o.eps_x);
     o.eps_g = option(L, opts, "eps_g", o.eps_g);
-    o.max_steps = (int)option(L, opts, "max_steps", o.max_steps);
-    o.max_evaluations = (long)option(L, opts, "max_evaluations", 0);
+    o.max_steps = (int)integer_option(L, opts, "max_steps", o.max_steps, 1, INT_MAX);
+    o.max_evaluations = (long)integer_option(L, opts, "max_evaluations", 0, 0, 9007199254740992.0);
     o.feasibility = option(L, opts, "feasibility", o.feasibility);
     if (opts) {
         lua_getfield(L, opts, "literal");
