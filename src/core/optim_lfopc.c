@@ -73,9 +73,13 @@
  *     constraints of the thesis (A.5: bounds as g_j with exact gradients
  *     in P). With penalties the trajectory crosses an active bound by
  *     about |∂f/∂x|/2μ and is evaluated there (on the demo study with
- *     bounds 0.12, 93 of 297 evaluations lay below 0.12, and phase 1 crept
- *     along the bound for hundreds of steps); a simulation outside the
- *     user's range may not even be meaningful. The bound rows stay in the
+ *     bounds 0.12, 115 of 309 simulations lay below 0.12, and phases 1
+ *     and 2 crept along the bound); a simulation outside the user's range
+ *     may not even be meaningful. Measured with walls: the demo took 81
+ *     simulations instead of 309 (7 variables: 112 instead of 936; the
+ *     Okapi belgian30 study 1 211 instead of 4 403), optima equal to
+ *     0.1 %; on the 8 OPTIMISER.md problems 5 042 evaluations instead of
+ *     8 861, and the HS pass rates are unchanged. The bound rows stay in the
  *     inequality set (always <= 0 now, so they never add to P or enter
  *     the active set). Unlike the other deviations this holds with
  *     options.literal too: it is the evaluation layer's guarantee.
