@@ -926,7 +926,8 @@ end
 -- vs.multistart{ <an optimise study>, starts = { {x...}, ... } | count = n, seed = 1 }:
 -- the same optimisation from several starting points (thesis Fig. 4.7: local
 -- and global minima), each in output/start_<k>, and the distinct optima found
--- (two optima are the same when every variable agrees within 2 % of its range).
+-- (two optima are the same when every variable agrees within 2 % of its range);
+-- starts that found no feasible point are listed in `infeasible`, not as optima.
 function M.multistart(spec)
   if type(spec) ~= "table" then fail("multistart: expected a table") end
   local starts, count = spec.starts, spec.count
@@ -965,9 +966,13 @@ function M.multistart(spec)
     study.output = string.format("%s/start_%d", out, s)
     runs[s] = M.optimise(study)
   end
-  local optima = {}
+  local optima, infeasible = {}, {}
   for s, r in ipairs(runs) do
     local found
+    if r.result.feasible == false then -- its f is not an optimum of the problem
+      infeasible[#infeasible + 1] = s
+      goto next_run
+    end
     for _, o in ipairs(optima) do
       local same = true
       for k, var in ipairs(base.variables) do
@@ -981,9 +986,10 @@ function M.multistart(spec)
     else
       optima[#optima + 1] = { x = r.x, f = r.f, starts = { s } }
     end
+    ::next_run::
   end
   table.sort(optima, function(a, b) return a.f < b.f end)
-  return { runs = runs, starts = starts, optima = optima }
+  return { runs = runs, starts = starts, optima = optima, infeasible = infeasible }
 end
 
 return M

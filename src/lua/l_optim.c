@@ -303,10 +303,12 @@ static int lua_progress(void *user, const vs_optim_progress_info *info)
     if (info->best_x) { /* the answer so far (optim.h) */
         push_x(L, info->best_x, info->n);
         lua_setfield(L, -2, "best_x");
-        lua_pushnumber(L, info->best_f);
-        lua_setfield(L, -2, "best_f");
-        lua_pushnumber(L, info->best_violation);
-        lua_setfield(L, -2, "best_violation");
+        const struct { const char *key; double value; } numbers[] = {
+            {"best_f", info->best_f}, {"best_violation", info->best_violation}};
+        for (size_t k = 0; k < sizeof numbers / sizeof *numbers; k++) {
+            lua_pushnumber(L, numbers[k].value);
+            lua_setfield(L, -2, numbers[k].key);
+        }
         lua_pushboolean(L, info->best_feasible);
         lua_setfield(L, -2, "best_feasible");
     }
