@@ -165,6 +165,11 @@ T.eq(none.result.converged, false, "and not converged")
 T.ok(none.result.reason:find("no feasible point found", 1, true), "the reason says so: " .. none.result.reason)
 T.ok(tostring(none):find("NO FEASIBLE POINT FOUND", 1, true), "print(best) says so")
 
+local ms = vs.multistart(study { output = dir .. "/ms_none", count = 2, options = { max_steps = 5 },
+                                constraints = { { channel = "axle1.deflection", stat = "absmax", max = 1e-5 } } })
+T.eq(#ms.optima, 0, "multistart: no optimum from starts that found nothing feasible")
+T.eq(#ms.infeasible, 2, "multistart: both starts listed as infeasible")
+
 -- ---- options and variables that cannot work ------------------------------------------------
 local function refused(changes, fragment, what)
   T.raises(function() vs.optimise(study(changes)) end, fragment, what)
