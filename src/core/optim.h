@@ -158,9 +158,9 @@ typedef struct vs_optim_result {
     double max_violation; /* largest violation at x, bounds included              */
     long evaluations;     /* points evaluated (simulations), FD points included   */
     long gradients;       /* gradient evaluations (one FD batch or analytic call) */
-    int converged;        /* the method's own convergence test was met at a
-                             feasible point, and that point's neighbourhood
-                             holds the answer (vs_optim_result_finish)        */
+    int converged;        /* the method's own convergence test was met, a
+                             feasible point was found, and the method did not
+                             end on an infeasible point (vs_optim_result_finish) */
     int feasible;         /* x is feasible (else: no feasible point was found,
                              x is the least infeasible one)                    */
     int stopped;          /* the progress callback asked to stop                  */
