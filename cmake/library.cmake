@@ -115,6 +115,10 @@ target_link_libraries(vehsim_module PRIVATE PkgConfig::FFTW PkgConfig::NLOPT Thr
 set_target_properties(vehsim_module PROPERTIES OUTPUT_NAME vehsim PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lua-cmod
   LINK_DEPENDS ${PROJECT_BINARY_DIR}/vehsim_module.map)
+# `vehsim --lua-path`: where a stock lua5.4 finds this install's (or this build's) modules
+target_compile_definitions(vehsim PRIVATE VEHSIM_LMOD="${VEHSIM_INSTALL_LMOD}"
+  VEHSIM_CMOD="${VEHSIM_INSTALL_CMOD}" VEHSIM_BUILD_CMOD_DIR="$<TARGET_FILE_DIR:vehsim_module>")
+add_dependencies(vehsim vehsim_module)
 
 # the data folder, as seen from the Lua modules' folder (relative when both are
 # below the prefix, so the install tree can be moved)

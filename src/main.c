@@ -2,12 +2,22 @@
  *
  *   vehsim FILE.lua [ARGS]   run a study script (global `arg` as in `lua`)
  *   vehsim -e CODE           run a chunk (may be repeated, runs before FILE)
- *   vehsim [-i]              the interactive prompt (line editing, history)
+ *   vehsim [-i]              the interactive prompt (line editing, history,
+ *                            Tab completion, help())
+ *
+ * The options are lua5.4's (-e, -l, -i, -v, -E, -W, --, -), handled in its
+ * order (lua.c): version, the libraries and `vs`, `arg`, LUA_INIT, then -e, -l
+ * and -W from left to right, the script, the prompt. vehsim adds --help,
+ * --version and --lua-path, and reads piped input at the prompt line by line
+ * (lua5.4 would run it as one chunk; `vehsim -` does that).
  *
  * `require "vehsim"` and `require "lfs"` work without any environment variable:
  * the Lua modules are looked up beside the executable's install prefix and in
  * the source tree it was built from. Errors print one line, "file:line: what",
  * and exit with status 1; VEHSIM_TRACEBACK=1 adds the Lua traceback. */
+#ifndef _XOPEN_SOURCE
+#define _XOPEN_SOURCE 700 /* realpath */
+#endif
 #include <errno.h>
 #include <limits.h>
 #include <signal.h>
@@ -28,6 +38,11 @@
 
 int luaopen_lfs(lua_State *L); /* LuaFileSystem (Debian lua-filesystem) */
 
+/* lua.c's names, which no header exports */
+#define INIT_VAR "LUA_INIT"
+#define INIT_VAR_VERSIONED "LUA_INIT" LUA_VERSUFFIX
+#define LIBRARY_IGNORE_MARK "-" /* LUA_IGMARK: -l mod-v2 sets the global mod */
+
 static const char *progname = "vehsim";
 
 static void print_usage(FILE *out)
@@ -36,24 +51,34 @@ static void print_usage(FILE *out)
             "usage: %s [options] [script.lua [args...]]\n"
             "Simulate and optimise road-vehicle suspensions; vehicles, roads and\n"
             "studies are Lua scripts with the engine preloaded (require \"vehsim\").\n"
+            "The options are those of lua5.4, run from left to right:\n"
             "\n"
             "  script.lua [args]  run a script; its arguments are in the global 'arg'\n"
             "  -                  run the script read from standard input\n"
             "  -e CODE            run CODE (may be given several times)\n"
+            "  -l MOD             require MOD into the global MOD (-l g=MOD: into g)\n"
             "  -i                 open the interactive prompt (after -e and the script)\n"
             "  -v, --version      print the version\n"
+            "  -E                 ignore LUA_INIT, LUA_PATH and LUA_CPATH\n"
+            "  -W                 turn Lua warnings on\n"
             "  -h, --help         print this help\n"
+            "  --lua-path         print LUA_PATH and LUA_CPATH for a stock lua5.4 to\n"
+            "                     require \"vehsim\" from this installation\n"
             "  --                 stop handling options; the next argument is the script\n"
             "\n"
-            "The global 'vs' is require \"vehsim\"; 'lfs' (LuaFileSystem) can be required.\n"
-            "With no script and no -e, the prompt opens. At the prompt an expression\n"
-            "prints its value, a statement runs, an incomplete statement continues on\n"
-            "the next line; errors are reported and the session goes on. History is\n"
-            "kept in ~/.vehsim_history. Exit with Ctrl-D or os.exit().\n"
+            "The global 'vs' is require \"vehsim\"; 'lfs' (LuaFileSystem) can be required;\n"
+            "help(name) prints a function's entry of the reference (help(vs.simulate)).\n"
+            "With no script, no -e and no -v, the prompt opens. At the prompt an\n"
+            "expression prints its value, a statement runs, an incomplete statement\n"
+            "continues on the next line; errors are reported and the session goes on.\n"
+            "Tab completes globals, fields and methods (vs.sim<Tab>, run:<Tab>). Piped\n"
+            "input is read line by line as typed. History is kept in ~/.vehsim_history.\n"
+            "Exit with Ctrl-D or os.exit().\n"
             "Errors print one line, file:line: message, and the exit status is 1\n"
             "(2 for a bad option).\n"
             "\n"
             "Environment:\n"
+            "  LUA_INIT_5_4, LUA_INIT  Lua code, or @FILE, run before the options (not with -E)\n"
             "  VEHSIM_TRACEBACK=1  add the Lua traceback to error messages\n"
             "  VEHSIM_WORKERS=N    threads for simulations in parallel (default: one per CPU)\n"
             "  VEHSIM_GNUPLOT=PATH the gnuplot program used for plots (default: gnuplot)\n"
@@ -158,29 +183,83 @@ static int run_chunk(lua_State *L, const char *code, const char *name)
     return report(L, status);
 }
 
-/* Run a script file with the arguments after it, as lua.c does: the global
- * `arg` holds them (arg[0] the script), and the chunk receives them as `...`. */
-static int run_script(lua_State *L, char **argv, int argc, int script_index)
+/* The global `arg`, as lua.c makes it: arg[0] the script, arg[1..] what
+ * follows it, negative indices the program and its options. Without a script
+ * arg[0] is the program and the options are arg[1..] (script == 0). */
+static void create_arg_table(lua_State *L, char **argv, int argc, int script)
 {
-    lua_createtable(L, argc - script_index - 1, script_index + 1);
+    lua_createtable(L, argc - (script + 1), script + 1);
     for (int i = 0; i < argc; i++) {
         lua_pushstring(L, argv[i]);
-        lua_rawseti(L, -2, i - script_index);
+        lua_rawseti(L, -2, i - script);
     }
     lua_setglobal(L, "arg");
+}
 
-    const char *fname = argv[script_index];
-    if (strcmp(fname, "-") == 0)
+/* Run the script argv[script] with arg[1..#arg] as `...`. "-" is standard
+ * input, unless it comes after "--" (then it is a file named "-"). */
+static int run_script(lua_State *L, char **argv, int script)
+{
+    const char *fname = argv[script];
+    if (strcmp(fname, "-") == 0 && strcmp(argv[script - 1], "--") != 0)
         fname = NULL; /* standard input */
     int status = luaL_loadfile(L, fname);
     if (status == LUA_OK) {
-        int nargs = argc - script_index - 1;
-        luaL_checkstack(L, nargs, "too many script arguments");
-        for (int i = script_index + 1; i < argc; i++)
-            lua_pushstring(L, argv[i]);
+        if (lua_getglobal(L, "arg") != LUA_TTABLE) {
+            lua_pop(L, 1);
+            lua_pushliteral(L, "'arg' is not a table");
+            return report(L, LUA_ERRRUN);
+        }
+        int nargs = (int)luaL_len(L, -1);
+        luaL_checkstack(L, nargs + 3, "too many arguments to script");
+        for (int i = 1; i <= nargs; i++)
+            lua_rawgeti(L, -i, i);
+        lua_remove(L, -nargs - 1); /* the arg table */
         status = protected_call(L, nargs, 0);
     }
     return report(L, status);
+}
+
+/* -l MOD: MOD = require "MOD"; -l G=MOD: G = require "MOD". As lua.c, a
+ * module name with a '-' (LUA_IGMARK) sets the global named before it. */
+static int run_library(lua_State *L, const char *spec)
+{
+    char global[256];
+    const char *eq = strchr(spec, '=');
+    const char *modname = eq ? eq + 1 : spec;
+    size_t glen = eq ? (size_t)(eq - spec) : strcspn(spec, LIBRARY_IGNORE_MARK);
+    if (glen >= sizeof global) {
+        lua_pushfstring(L, "-l %s: the global name is too long", spec);
+        return report(L, LUA_ERRRUN);
+    }
+    memcpy(global, spec, glen);
+    global[glen] = '\0';
+    lua_getglobal(L, "require");
+    lua_pushstring(L, modname);
+    int status = protected_call(L, 1, 1);
+    if (status == LUA_OK)
+        lua_setglobal(L, global);
+    return report(L, status);
+}
+
+/* LUA_INIT_5_4, else LUA_INIT: a chunk, or "@FILE" to run a file. */
+static int run_lua_init(lua_State *L)
+{
+    const char *name = "=" INIT_VAR_VERSIONED;
+    const char *init = getenv(name + 1);
+    if (!init) {
+        name = "=" INIT_VAR;
+        init = getenv(name + 1);
+    }
+    if (!init)
+        return LUA_OK;
+    if (init[0] == '@') {
+        int status = luaL_loadfile(L, init + 1);
+        if (status == LUA_OK)
+            status = protected_call(L, 0, 0);
+        return report(L, status);
+    }
+    return run_chunk(L, init, name);
 }
 
 /* ---- the prompt ------------------------------------------------------------ */
@@ -303,15 +382,75 @@ static void print_results(lua_State *L, int n)
     lua_pop(L, n);
 }
 
+/* ---- Tab completion ------------------------------------------------------
+ * readline asks for the completions of the word before the cursor; the Lua
+ * function vehsim.prompt.complete (global __vehsim_complete) lists them, and
+ * only reads tables, so Tab runs none of the user's code. */
+
+static lua_State *completion_state;
+static int completion_ref = LUA_NOREF; /* the list being handed out */
+static lua_Integer completion_next;
+
+static char *completion_generator(const char *text, int state)
+{
+    lua_State *L = completion_state;
+    if (state == 0) {
+        luaL_unref(L, LUA_REGISTRYINDEX, completion_ref);
+        completion_ref = LUA_NOREF;
+        completion_next = 1;
+        lua_getglobal(L, "__vehsim_complete");
+        lua_pushstring(L, text);
+        if (lua_pcall(L, 1, 1, 0) != LUA_OK || !lua_istable(L, -1)) {
+            lua_pop(L, 1); /* no completions rather than a message inside the line */
+            return NULL;
+        }
+        completion_ref = luaL_ref(L, LUA_REGISTRYINDEX);
+    }
+    if (completion_ref == LUA_NOREF)
+        return NULL;
+    lua_rawgeti(L, LUA_REGISTRYINDEX, completion_ref);
+    lua_rawgeti(L, -1, completion_next++);
+    const char *s = lua_tostring(L, -1);
+    char *match = s ? strdup(s) : NULL; /* readline frees it */
+    lua_pop(L, 2);
+    if (!match) {
+        luaL_unref(L, LUA_REGISTRYINDEX, completion_ref);
+        completion_ref = LUA_NOREF;
+    }
+    return match;
+}
+
+static char **attempt_completion(const char *text, int start, int end)
+{
+    (void)start;
+    (void)end;
+    rl_attempted_completion_over = 1; /* names, never file names */
+    rl_completion_append_character = '\0';
+    return rl_completion_matches(text, completion_generator);
+}
+
+static void setup_completion(lua_State *L)
+{
+    completion_state = L;
+    rl_readline_name = "vehsim"; /* $if vehsim in ~/.inputrc */
+    /* '.' and ':' belong to the word: vs.route.na<Tab>, run:ch<Tab> */
+    rl_basic_word_break_characters = " \t\n\"'`@$><=;|&{}()[],+-*/%^~#";
+    rl_attempted_completion_function = attempt_completion;
+}
+
 static char history_path[PATH_MAX];
 
-static void run_prompt(lua_State *L)
+/* The prompt; on a terminal with readline, a version line (unless -v or -i
+ * printed it), history and completion. */
+static void run_prompt(lua_State *L, int version_printed)
 {
     interactive_input = isatty(STDIN_FILENO);
     if (interactive_input) {
-        printf("vehsim %s — Lua %s.%s. vs = require \"vehsim\" is loaded; "
-               "Ctrl-D leaves.\n",
-               VEHSIM_VERSION, LUA_VERSION_MAJOR, LUA_VERSION_MINOR);
+        if (!version_printed)
+            printf("vehsim %s (%s)\n", VEHSIM_VERSION, LUA_RELEASE);
+        printf("vs = require \"vehsim\" is loaded; help(vs.simulate) explains a function, "
+               "Tab completes, Ctrl-D leaves.\n");
+        setup_completion(L);
         const char *home = getenv("HOME");
         if (home && snprintf(history_path, sizeof history_path, "%s/.vehsim_history", home) <
                         (int)sizeof history_path) {
@@ -348,6 +487,7 @@ static void run_prompt(lua_State *L)
         putchar('\n');
     }
 }
+
 
 /* ---- setting up the Lua state -------------------------------------------- */
 
@@ -387,6 +527,42 @@ static const char *find_lua_dir(char *buf, size_t size)
     return NULL;
 }
 
+/* The folders a stock lua5.4 needs for `require "vehsim"` (--lua-path): the
+ * install this program is part of (<exe>/..), or the build tree it was built in. */
+static int find_stock_lua_dirs(char *lmod, char *cmod, size_t size)
+{
+#if defined(VEHSIM_LMOD) && defined(VEHSIM_CMOD) && defined(VEHSIM_BUILD_CMOD_DIR)
+    char exe[PATH_MAX], prefix[PATH_MAX], probe[2 * PATH_MAX + 32];
+    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 4);
+    char *slash = n > 0 ? (exe[n] = '\0', strrchr(exe, '/')) : NULL;
+    if (slash) {
+        strcpy(slash, "/..");
+        if (realpath(exe, prefix)) {
+            const char *l = VEHSIM_LMOD, *c = VEHSIM_CMOD;
+            int nl = snprintf(lmod, size, "%s%s%s", l[0] == '/' ? "" : prefix,
+                              l[0] == '/' ? "" : "/", l);
+            int nc = snprintf(cmod, size, "%s%s%s", c[0] == '/' ? "" : prefix,
+                              c[0] == '/' ? "" : "/", c);
+            int fits = nl > 0 && (size_t)nl < size && nc > 0 && (size_t)nc < size;
+            snprintf(probe, sizeof probe, "%s/vehsim/init.lua", lmod);
+            int has_lua = fits && file_exists(probe);
+            snprintf(probe, sizeof probe, "%s/vehsim.so", cmod);
+            if (has_lua && file_exists(probe))
+                return 1;
+        }
+    }
+    snprintf(lmod, size, "%s", VEHSIM_SOURCE_LUA_DIR);
+    snprintf(cmod, size, "%s", VEHSIM_BUILD_CMOD_DIR);
+    snprintf(probe, sizeof probe, "%s/vehsim.so", cmod);
+    return file_exists(probe);
+#else
+    (void)lmod;
+    (void)cmod;
+    (void)size;
+    return 0; /* built without cmake/library.cmake: no vehsim.so */
+#endif
+}
+
 static int setup_state(lua_State *L)
 {
     luaL_openlibs(L);
@@ -411,40 +587,151 @@ static int setup_state(lua_State *L)
     lua_pop(L, 2);
 
     /* vs is loaded in scripts and at the prompt, as the design promises */
-    static const char boot[] = "vs = require 'vehsim'; __vehsim_show = vs.show";
+    static const char boot[] = "vs = require 'vehsim'; __vehsim_show = vs.show\n"
+                               "local prompt = require 'vehsim.prompt'\n"
+                               "help, __vehsim_complete = prompt.help, prompt.complete";
     return run_chunk(L, boot, "=(vehsim startup)") == LUA_OK;
+}
+
+/* ---- the command line ---------------------------------------------------- */
+
+struct options {
+    int prompt;   /* -i */
+    int version;  /* -v, --version, and -i */
+    int code;     /* some -e */
+    int no_env;   /* -E */
+    int script;   /* argv index of the script; 0: none */
+    int bad;      /* argv index of a bad option; 0: none */
+    int help;     /* -h, --help */
+    int lua_path; /* --lua-path */
+};
+
+/* Scan the options as lua.c's collectargs does: they end at the first
+ * argument that is not one ("-" included, the script read from stdin) or
+ * after "--". -e and -l take the next argument or the rest of their own
+ * ("-eprint(1)"), which must not look like another option. */
+static struct options collect_options(int argc, char **argv)
+{
+    struct options o = {0};
+    for (int i = 1; i < argc; i++) {
+        const char *a = argv[i];
+        if (a[0] != '-' || a[1] == '\0') {
+            o.script = i;
+            return o;
+        }
+        if (strcmp(a, "--help") == 0 || strcmp(a, "-h") == 0) {
+            o.help = 1;
+            return o;
+        }
+        if (strcmp(a, "--lua-path") == 0) {
+            o.lua_path = 1;
+            return o;
+        }
+        if (strcmp(a, "--version") == 0) {
+            o.version = 1;
+            continue;
+        }
+        int has_extra = a[2] != '\0';
+        switch (a[1]) {
+        case '-':
+            if (has_extra)
+                break; /* "--something" */
+            o.script = i + 1 < argc ? i + 1 : 0;
+            return o;
+        case 'E':
+            if (has_extra)
+                break;
+            o.no_env = 1;
+            continue;
+        case 'W':
+            if (has_extra)
+                break;
+            continue;
+        case 'i':
+        case 'v':
+            if (has_extra)
+                break;
+            o.prompt |= a[1] == 'i';
+            o.version = 1; /* -i implies -v, as in lua5.4 */
+            continue;
+        case 'e':
+        case 'l':
+            o.code |= a[1] == 'e';
+            if (!has_extra) {
+                if (i + 1 >= argc || argv[i + 1][0] == '-') {
+                    o.bad = i; /* no argument, or another option */
+                    return o;
+                }
+                i++;
+            }
+            continue;
+        default:
+            break;
+        }
+        o.bad = i;
+        return o;
+    }
+    return o;
+}
+
+static void print_bad_option(const char *option)
+{
+    if (option[1] == 'e' || option[1] == 'l')
+        fprintf(stderr, "%s: '%s' needs argument\n", progname, option);
+    else
+        fprintf(stderr, "%s: unrecognized option '%s'\n", progname, option);
+    fprintf(stderr, "usage: %s [options] [script.lua [args...]]; %s --help lists the options\n",
+            progname, progname);
+}
+
+/* --lua-path: what a stock lua5.4 needs to find this vehsim: the Lua layer and
+ * vehsim.so of the install this program belongs to, or of the build tree. */
+static int print_lua_path(void)
+{
+    char lmod[PATH_MAX], cmod[PATH_MAX];
+    if (!find_stock_lua_dirs(lmod, cmod, sizeof lmod)) {
+        fprintf(stderr, "%s: no vehsim/init.lua and vehsim.so for lua5.4 beside this program\n",
+                progname);
+        return 1;
+    }
+    printf("export LUA_PATH='%s/?.lua;%s/?/init.lua;;'\n", lmod, lmod);
+    printf("export LUA_CPATH='%s/?.so;;'\n", cmod);
+    return 0;
+}
+
+/* -e, -l and -W from left to right (lua.c's runargs). */
+static int run_options(lua_State *L, char **argv, int last)
+{
+    for (int i = 1; i < last; i++) {
+        char option = argv[i][1];
+        if (option == 'e' || option == 'l') {
+            const char *value = argv[i][2] ? argv[i] + 2 : argv[++i];
+            int status = option == 'e' ? run_chunk(L, value, "=(command line)")
+                                       : run_library(L, value);
+            if (status != LUA_OK)
+                return 0;
+        } else if (option == 'W') {
+            lua_warning(L, "@on", 0);
+        }
+    }
+    return 1;
 }
 
 int main(int argc, char **argv)
 {
-    int want_prompt = 0, ran_code = 0, script = 0;
-    for (int i = 1; i < argc; i++) {
-        const char *a = argv[i];
-        if (strcmp(a, "-h") == 0 || strcmp(a, "--help") == 0) {
-            print_usage(stdout);
-            return 0;
-        } else if (strcmp(a, "-v") == 0 || strcmp(a, "--version") == 0) {
-            printf("vehsim %s (%s)\n", VEHSIM_VERSION, LUA_RELEASE);
-            return 0;
-        } else if (strcmp(a, "-i") == 0) {
-            want_prompt = 1;
-        } else if (strcmp(a, "-e") == 0) {
-            if (++i >= argc) {
-                fprintf(stderr, "%s: -e needs an argument\n", progname);
-                return 2;
-            }
-        } else if (strcmp(a, "--") == 0) {
-            if (i + 1 < argc)
-                script = i + 1;
-            break;
-        } else if (a[0] == '-' && a[1] != '\0') {
-            fprintf(stderr, "%s: unknown option '%s' (see %s --help)\n", progname, a, progname);
-            return 2;
-        } else {
-            script = i;
-            break;
-        }
+    struct options o = collect_options(argc, argv);
+    if (o.bad) {
+        print_bad_option(argv[o.bad]);
+        return 2;
     }
+    if (o.help) {
+        print_usage(stdout);
+        return 0;
+    }
+    if (o.lua_path)
+        return print_lua_path();
+    if (o.version)
+        printf("vehsim %s (%s)\n", VEHSIM_VERSION, LUA_RELEASE);
 
     lua_State *L = luaL_newstate();
     if (!L) {
@@ -453,18 +740,20 @@ int main(int argc, char **argv)
     }
     signal(SIGINT, on_sigint);
     signal(SIGTERM, on_sigterm);
-    int ok = setup_state(L);
-    int last = script ? script : argc;
-    for (int i = 1; ok && i < last; i++) {
-        if (strcmp(argv[i], "-e") == 0) {
-            ok = run_chunk(L, argv[++i], "=(command line)") == LUA_OK;
-            ran_code = 1;
-        }
+    if (o.no_env) { /* the package library then ignores LUA_PATH and LUA_CPATH */
+        lua_pushboolean(L, 1);
+        lua_setfield(L, LUA_REGISTRYINDEX, "LUA_NOENV");
     }
-    if (ok && script)
-        ok = run_script(L, argv, argc, script) == LUA_OK;
-    if (ok && (want_prompt || (!script && !ran_code)))
-        run_prompt(L);
+    create_arg_table(L, argv, argc, o.script);
+    int ok = setup_state(L);
+    if (ok && !o.no_env)
+        ok = run_lua_init(L) == LUA_OK;
+    if (ok)
+        ok = run_options(L, argv, o.script ? o.script : argc);
+    if (ok && o.script)
+        ok = run_script(L, argv, o.script) == LUA_OK;
+    if (ok && (o.prompt || (!o.script && !o.code && !o.version)))
+        run_prompt(L, o.version);
     lua_close(L);
     return ok ? 0 : 1;
 }

@@ -2,11 +2,13 @@
 --
 -- Objects print through their __tostring (a route, a characteristic, later a
 -- vehicle or an equilibrium report); plain tables print as readable Lua
--- constructors, nested, sorted by key, with long arrays cut short.
+-- constructors, nested, sorted by key, in full: a listing such as
+-- run:channels() is never cut short, and long arrays of plain values are
+-- packed several to a line.
 local M = {}
 
-local MAX_ITEMS = 12   -- array entries shown before "... (n more)"
 local MAX_DEPTH = 4
+local WIDTH = 78
 
 local function is_identifier(s)
   return type(s) == "string" and s:match "^[%a_][%w_]*$" ~= nil
@@ -29,10 +31,9 @@ local function render(value, depth, seen)
   seen[value] = true
 
   local parts, n = {}, #value
-  for i = 1, math.min(n, MAX_ITEMS) do
+  for i = 1, n do
     parts[#parts + 1] = render(value[i], depth + 1, seen)
   end
-  if n > MAX_ITEMS then parts[#parts + 1] = string.format("... (%d more)", n - MAX_ITEMS) end
 
   local keys = {}
   for k in pairs(value) do
@@ -49,8 +50,22 @@ local function render(value, depth, seen)
   seen[value] = nil
   local flat = "{ " .. table.concat(parts, ", ") .. " }"
   if #parts == 0 then return "{}" end
-  if #flat <= 78 then return flat end
+  if #flat <= WIDTH then return flat end
   local indent = string.rep("  ", depth)
+  if #keys == 0 and not flat:find("\n", 1, true) then
+    -- an array of plain values: as many to a line as fit
+    local lines, line = {}, indent .. " "
+    for i, part in ipairs(parts) do
+      local piece = " " .. part .. (i < #parts and "," or "")
+      if #line + #piece > WIDTH and #line > #indent + 1 then
+        lines[#lines + 1] = line
+        line = indent .. " "
+      end
+      line = line .. piece
+    end
+    lines[#lines + 1] = line
+    return "{\n" .. table.concat(lines, "\n") .. "\n" .. indent .. "}"
+  end
   return "{\n" .. indent .. "  " .. table.concat(parts, ",\n" .. indent .. "  ") .. "\n" .. indent .. "}"
 end
 

@@ -16,7 +16,7 @@ if command -v man >/dev/null; then
 fi
 text=$(MANWIDTH=200 man -l "$page" 2>/dev/null || groff -man -Tutf8 "$page" 2>/dev/null)
 help=$("$P/bin/vehsim" --help)
-for opt in $(grep -oE '^  (-[a-z-]+)(, --[a-z]+)?' <<<"$help" | tr -d ','); do
+for opt in $(grep -oE '^  (-[A-Za-z-]+)(, --[a-z]+)?' <<<"$help" | tr -d ','); do
   check "the man page has option $opt" grep -qE -- "(^|[ ,])$opt( |,|$)" <<<"$text"
 done
 for var in $(grep -oE 'VEHSIM_[A-Z_]+' <<<"$help" | sort -u); do
