@@ -36,20 +36,58 @@ if module_dir then core.set_module_dir(module_dir) end -- errors point past our 
 vs.characteristic = callable(core.characteristic)
 vs.route = callable(core.route)
 
+-- The names shipped in data_dir/FOLDER: its NAME.lua files (not NAME.geo.lua,
+-- a vehicle's outline), sorted, for the message of an unknown name.
+local function shipped_names(folder)
+  local ok, lfs = pcall(require, "lfs")
+  local names = {}
+  if ok then
+    local dir_ok, iter, state = pcall(lfs.dir, vs.data_dir .. "/" .. folder)
+    for file in dir_ok and iter or function() end, state do
+      names[#names + 1] = file:match "^([%w_]+)%.lua$"
+    end
+  end
+  table.sort(names)
+  return names
+end
+
+local function unknown_name(kind, folder, name, err)
+  local names = shipped_names(folder)
+  local available = #names > 0 and "; available: " .. table.concat(names, ", ")
+    or " (" .. tostring(err) .. ")"
+  local shown = type(name) == "string" and string.format("%q", name) or tostring(name)
+  return string.format("no %s named %s in %s/%s%s", kind, shown,
+                       vs.data_dir, folder, available)
+end
+
 -- vs.route.named "belgian_paving": a route shipped in routes/NAME.lua (see
 -- each file's header for what it is and where it comes from). Cached.
 local named_routes = {}
 function vs.route.named(name)
   if not named_routes[name] then
-    local path = vs.data_dir .. "/routes/" .. name .. ".lua"
+    local path = type(name) == "string" and vs.data_dir .. "/routes/" .. name .. ".lua"
     -- route files use `vs`: this namespace, also when it is no global (stock lua5.4)
-    local chunk, err = loadfile(path, "bt", setmetatable({ vs = vs }, { __index = _G }))
-    if not chunk then error(string.format("no route '%s' (%s)", name, err), 2) end
+    local chunk, err
+    if path and name:match "^[%w_]+$" then
+      chunk, err = loadfile(path, "bt", setmetatable({ vs = vs }, { __index = _G }))
+    end
+    if not chunk and err and not err:match "^cannot open" then error(err, 2) end -- a broken file
+    if not chunk then error(unknown_name("route", "routes", name, err), 2) end
     named_routes[name] = chunk()
   end
   return named_routes[name]
 end
 vs.vehicle = require "vehsim.vehicle"   -- vs.vehicle(t), vs.vehicle.load(path)
+
+-- vs.vehicle.named "demo4x4": a vehicle shipped in vehicles/NAME.lua, loaded
+-- afresh each time (a vehicle can be changed with v:set; a route cannot).
+function vs.vehicle.named(name)
+  local path = type(name) == "string" and name:match "^[%w_]+$" and vs.data_dir .. "/vehicles/" .. name .. ".lua"
+  local f = path and io.open(path)
+  if not f then error(unknown_name("vehicle", "vehicles", name, "no such file"), 2) end
+  f:close()
+  return vs.vehicle.load(path)
+end
 
 local simulation = require "vehsim.simulation"
 vs.simulate = simulation.simulate
