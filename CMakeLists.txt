@@ -70,6 +70,8 @@ set_target_properties(vehsim PROPERTIES ENABLE_EXPORTS ON)
 install(TARGETS vehsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY lua/vehsim DESTINATION ${VEHSIM_LUA_INSTALL_DIR})
 install(DIRECTORY vehicles routes scripts data DESTINATION ${CMAKE_INSTALL_DATADIR}/vehsim)
+# the user guide beside the data: help() at the prompt reads docs/reference.md
+install(DIRECTORY docs DESTINATION ${CMAKE_INSTALL_DATADIR}/vehsim PATTERN "*.lua" EXCLUDE)
 
 # ---- tests ------------------------------------------------------------------
 include(CTest)

@@ -1,6 +1,8 @@
 -- vehsim-0.1.0-1.rockspec — vehsim for luarocks: `require "vehsim"` from any Lua 5.4.
 --
 --   luarocks make vehsim-0.1.0-1.rockspec          (in a checkout)
+--   luarocks --lua-version 5.4 --tree DIR make --deps-mode none vehsim-0.1.0-1.rockspec
+--                    (Debian: lua-filesystem from apt instead of a rock; tests/install/luarocks.sh)
 --
 -- The build is the project's own CMake build (cmake/library.cmake), told to put
 -- the Lua layer in the rock's LUADIR and the C module vehsim.so in its LIBDIR:
@@ -16,9 +18,11 @@ package = "vehsim"
 version = "0.1.0-1"
 
 source = {
-  -- a checkout: `luarocks make` builds the working tree; set the release's
-  -- repository and tag here before `luarocks pack` or an upload
-  url = "git+file://./",
+  -- vehsim has no published release or hosted repository yet: the rock is built
+  -- from a checkout with `luarocks make`, which fetches nothing and builds the
+  -- folder it is run in. This url is that folder (a relative path, no scheme).
+  -- A release replaces it with its archive's URL (and md5) for `luarocks build`.
+  url = ".",
 }
 
 description = {
@@ -29,8 +33,8 @@ stops, tyres) over measured (OpenCRG) or generated roads, computes ride-comfort
 measures (BS 6841 / ISO 2631 weightings, VDV) and optimises suspensions. The
 engine is plain C; vehicles, roads and studies are Lua. local vs = require "vehsim".
 ]],
-  homepage = "https://example.invalid/vehsim", -- placeholder: the project's page
-  license = "see the repository", -- placeholder: the project's licence
+  -- no homepage: the project has no public page yet (README.md is its front page)
+  license = "MIT", -- LICENSE; the road data in data/roads/ carries its own licences
   labels = { "simulation", "vehicle", "suspension", "ride-comfort" },
 }
 

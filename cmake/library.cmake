@@ -117,7 +117,8 @@ set_target_properties(vehsim_module PROPERTIES OUTPUT_NAME vehsim PREFIX ""
   LINK_DEPENDS ${PROJECT_BINARY_DIR}/vehsim_module.map)
 # `vehsim --lua-path`: where a stock lua5.4 finds this install's (or this build's) modules
 target_compile_definitions(vehsim PRIVATE VEHSIM_LMOD="${VEHSIM_INSTALL_LMOD}"
-  VEHSIM_CMOD="${VEHSIM_INSTALL_CMOD}" VEHSIM_BUILD_CMOD_DIR="$<TARGET_FILE_DIR:vehsim_module>")
+  VEHSIM_CMOD="${VEHSIM_INSTALL_CMOD}" VEHSIM_BUILD_CMOD_DIR="$<TARGET_FILE_DIR:vehsim_module>"
+  VEHSIM_BUILD_EXE_DIR="$<TARGET_FILE_DIR:vehsim>")
 add_dependencies(vehsim vehsim_module)
 
 # the data folder, as seen from the Lua modules' folder (relative when both are
@@ -245,7 +246,13 @@ if(BUILD_TESTING)
   add_test(NAME install.c_example COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/c_example.sh)
   # (4) the man page renders without warnings, in step with --help
   add_test(NAME install.man_page COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/man_page.sh)
-  set_tests_properties(install.stock_lua install.c_example install.man_page PROPERTIES
+  # (5) the installed program: help() from the installed reference, --lua-path for lua5.4
+  add_test(NAME install.prompt_help COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/prompt_help.sh)
+  # (6) the rockspec: `luarocks make` into a temporary tree (a copy of the source)
+  add_test(NAME install.luarocks COMMAND bash ${PROJECT_SOURCE_DIR}/tests/install/luarocks.sh)
+  set_tests_properties(install.luarocks PROPERTIES LABELS "install" ENVIRONMENT "${_env}"
+                       SKIP_RETURN_CODE 77 TIMEOUT 600)
+  set_tests_properties(install.stock_lua install.c_example install.man_page install.prompt_help PROPERTIES
                        LABELS "install" FIXTURES_REQUIRED vehsim_stage ENVIRONMENT "${_env}"
                        SKIP_RETURN_CODE 77)
 endif()

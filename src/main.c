@@ -496,65 +496,92 @@ static int file_exists(const char *path)
     return access(path, R_OK) == 0;
 }
 
+/* The folder holding this program, in buf (no trailing slash). */
+static int exe_dir(char *buf, size_t size)
+{
+    ssize_t n = readlink("/proc/self/exe", buf, size - 1);
+    if (n <= 0)
+        return 0;
+    buf[n] = '\0';
+    char *slash = strrchr(buf, '/');
+    if (!slash)
+        return 0;
+    *slash = '\0';
+    return 1;
+}
+
+/* Is this the program in the build tree (not an installed copy)? */
+static int in_build_tree(const char *dir)
+{
+#ifdef VEHSIM_BUILD_EXE_DIR
+    char real[PATH_MAX], built[PATH_MAX];
+    return realpath(dir, real) && realpath(VEHSIM_BUILD_EXE_DIR, built) &&
+           strcmp(real, built) == 0;
+#else
+    (void)dir;
+    return 1;
+#endif
+}
+
+/* buf = "DIR/SUB" when DIR/SUB/FILE exists (SUB absolute: SUB alone). */
+static int probe_dir(char *buf, size_t size, const char *dir, const char *sub, const char *file)
+{
+    char probe[2 * PATH_MAX + 64];
+    int n = sub[0] == '/'            ? snprintf(buf, size, "%s", sub)
+            : strcmp(sub, ".") == 0 ? snprintf(buf, size, "%s", dir)
+                                    : snprintf(buf, size, "%s/%s", dir, sub);
+    if (n <= 0 || (size_t)n >= size)
+        return 0;
+    n = snprintf(probe, sizeof probe, "%s/%s", buf, file);
+    return n > 0 && (size_t)n < sizeof probe && file_exists(probe);
+}
+
 /* Directory holding vehsim/init.lua: <exe>/../share/vehsim/lua (an install
- * tree, wherever it was moved), then the source tree this binary was built
- * from, then the configured install prefix. */
+ * tree, wherever it was moved); then, for the program of the build tree, the
+ * source tree it was built from; then the configured install prefix (also where
+ * a luarocks tree's copy of the program, in the tree's bin/, finds its rock). */
 static const char *find_lua_dir(char *buf, size_t size)
 {
-    char exe[PATH_MAX], probe[PATH_MAX + 64];
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (n > 0) {
-        exe[n] = '\0';
-        char *slash = strrchr(exe, '/');
-        if (slash) {
-            *slash = '\0';
-            int n1 = snprintf(buf, size, "%s/../%s", exe, VEHSIM_LUA_INSTALL_DIR);
-            int n2 = snprintf(probe, sizeof probe, "%s/vehsim/init.lua", buf);
-            if (n1 > 0 && (size_t)n1 < size && n2 > 0 && (size_t)n2 < sizeof probe &&
-                file_exists(probe))
-                return buf;
-        }
-    }
-    const char *candidates[] = {VEHSIM_SOURCE_LUA_DIR,
-                                VEHSIM_INSTALL_PREFIX "/" VEHSIM_LUA_INSTALL_DIR};
-    for (size_t i = 0; i < sizeof candidates / sizeof *candidates; i++) {
-        snprintf(probe, sizeof probe, "%s/vehsim/init.lua", candidates[i]);
-        if (file_exists(probe)) {
-            snprintf(buf, size, "%s", candidates[i]);
-            return buf;
-        }
-    }
+    char dir[PATH_MAX], up[PATH_MAX + 4];
+    int have_dir = exe_dir(dir, sizeof dir);
+    snprintf(up, sizeof up, "%s/..", have_dir ? dir : ".");
+    if (have_dir && probe_dir(buf, size, up, VEHSIM_LUA_INSTALL_DIR, "vehsim/init.lua"))
+        return buf;
+    int build = have_dir && in_build_tree(dir);
+    if (build && probe_dir(buf, size, VEHSIM_SOURCE_LUA_DIR, ".", "vehsim/init.lua"))
+        return buf;
+    if (probe_dir(buf, size, VEHSIM_INSTALL_PREFIX, VEHSIM_LUA_INSTALL_DIR, "vehsim/init.lua"))
+        return buf;
+    if (!build && probe_dir(buf, size, VEHSIM_SOURCE_LUA_DIR, ".", "vehsim/init.lua"))
+        return buf;
     return NULL;
 }
 
 /* The folders a stock lua5.4 needs for `require "vehsim"` (--lua-path): the
- * install this program is part of (<exe>/..), or the build tree it was built in. */
+ * install this program is part of (<exe>/.., the configured layout or the
+ * stock one, share/lua/5.4 and lib/lua/5.4, as in a luarocks tree), or the
+ * build tree this program is in. */
 static int find_stock_lua_dirs(char *lmod, char *cmod, size_t size)
 {
 #if defined(VEHSIM_LMOD) && defined(VEHSIM_CMOD) && defined(VEHSIM_BUILD_CMOD_DIR)
-    char exe[PATH_MAX], prefix[PATH_MAX], probe[2 * PATH_MAX + 32];
-    ssize_t n = readlink("/proc/self/exe", exe, sizeof exe - 4);
-    char *slash = n > 0 ? (exe[n] = '\0', strrchr(exe, '/')) : NULL;
-    if (slash) {
-        strcpy(slash, "/..");
-        if (realpath(exe, prefix)) {
-            const char *l = VEHSIM_LMOD, *c = VEHSIM_CMOD;
-            int nl = snprintf(lmod, size, "%s%s%s", l[0] == '/' ? "" : prefix,
-                              l[0] == '/' ? "" : "/", l);
-            int nc = snprintf(cmod, size, "%s%s%s", c[0] == '/' ? "" : prefix,
-                              c[0] == '/' ? "" : "/", c);
-            int fits = nl > 0 && (size_t)nl < size && nc > 0 && (size_t)nc < size;
-            snprintf(probe, sizeof probe, "%s/vehsim/init.lua", lmod);
-            int has_lua = fits && file_exists(probe);
-            snprintf(probe, sizeof probe, "%s/vehsim.so", cmod);
-            if (has_lua && file_exists(probe))
-                return 1;
-        }
+    char dir[PATH_MAX], up[PATH_MAX + 4], prefix[PATH_MAX];
+    if (!exe_dir(dir, sizeof dir))
+        return 0;
+    snprintf(up, sizeof up, "%s/..", dir);
+    if (!realpath(up, prefix))
+        return 0;
+    static const char *const layouts[][2] = {
+        {VEHSIM_LMOD, VEHSIM_CMOD},
+        {"share/lua/" LUA_VERSION_MAJOR "." LUA_VERSION_MINOR,
+         "lib/lua/" LUA_VERSION_MAJOR "." LUA_VERSION_MINOR},
+    };
+    for (size_t i = 0; i < sizeof layouts / sizeof *layouts; i++) {
+        if (probe_dir(lmod, size, prefix, layouts[i][0], "vehsim/init.lua") &&
+            probe_dir(cmod, size, prefix, layouts[i][1], "vehsim.so"))
+            return 1;
     }
-    snprintf(lmod, size, "%s", VEHSIM_SOURCE_LUA_DIR);
-    snprintf(cmod, size, "%s", VEHSIM_BUILD_CMOD_DIR);
-    snprintf(probe, sizeof probe, "%s/vehsim.so", cmod);
-    return file_exists(probe);
+    return in_build_tree(dir) && probe_dir(lmod, size, VEHSIM_SOURCE_LUA_DIR, ".", "vehsim/init.lua") &&
+           probe_dir(cmod, size, VEHSIM_BUILD_CMOD_DIR, ".", "vehsim.so");
 #else
     (void)lmod;
     (void)cmod;
