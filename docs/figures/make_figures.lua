@@ -36,7 +36,7 @@ local roads = { { vs.route.named "belgian_paving", title = "belgian_paving" },
 done(vs.plot.route(roads, out .. "/roads.png", { from = 0, to = 40, size = size,
                                                  title = "Shipped routes, first 40 m (routes/*.lua)" }))
 
--- 3. tyre models over the 200 mm half-round bump (kinematic rig, SECTOR_TYRE.md)
+-- 3. tyre models over the 200 mm half-round bump (kinematic rig, docs/theory/sector-tyre.md)
 done(vs.plot.tyre_sweep(vs.route.named "halfround_200mm", out .. "/tyre_halfround.png",
                         { radius = 0.62, deflection = -0.04, from = 8.8, to = 11.2, step = 0.002,
                           size = size, title = "Point follower vs sector tyre, 200 mm half-round bump" }))
@@ -47,7 +47,7 @@ local run = vs.simulate(demo, road, { speed = 30, t_end = road:finish() / (30 / 
 done(vs.plot.run(run, { "cg.az", "pitch.acc", "mp1.az" }, out .. "/time_history.png",
                  { from = 0, to = 15, size = size, title = "Demo 4x4, Belgian paving, 30 km/h" }))
 
--- 5. frequency weightings |W(f)| (RIDE_COMFORT.md)
+-- 5. frequency weightings |W(f)| (docs/theory/ride-comfort.md)
 local f = {}
 for i = 0, 200 do f[#f + 1] = 10 ^ (-1.3 + 3.3 * i / 200) end -- 0.05 .. 100 Hz
 local series = {}
