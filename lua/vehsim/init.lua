@@ -51,13 +51,12 @@ local function shipped_names(folder)
   return names
 end
 
+-- "no route 'x' (cannot open DIR/routes/x.lua); available: a, b, c"
 local function unknown_name(kind, folder, name, err)
   local names = shipped_names(folder)
-  local available = #names > 0 and "; available: " .. table.concat(names, ", ")
-    or " (" .. tostring(err) .. ")"
-  local shown = type(name) == "string" and string.format("%q", name) or tostring(name)
-  return string.format("no %s named %s in %s/%s%s", kind, shown,
-                       vs.data_dir, folder, available)
+  local shown = type(name) == "string" and "'" .. name .. "'" or tostring(name)
+  return string.format("no %s %s (%s)%s", kind, shown, tostring(err),
+                       #names > 0 and "; available: " .. table.concat(names, ", ") or "")
 end
 
 -- vs.route.named "belgian_paving": a route shipped in routes/NAME.lua (see
@@ -67,11 +66,13 @@ function vs.route.named(name)
   if not named_routes[name] then
     local path = type(name) == "string" and vs.data_dir .. "/routes/" .. name .. ".lua"
     -- route files use `vs`: this namespace, also when it is no global (stock lua5.4)
-    local chunk, err
+    local chunk, err = nil, "a name is a string of letters, digits and _"
     if path and name:match "^[%w_]+$" then
       chunk, err = loadfile(path, "bt", setmetatable({ vs = vs }, { __index = _G }))
     end
-    if not chunk and err and not err:match "^cannot open" then error(err, 2) end -- a broken file
+    if not chunk and not err:match "^cannot open" and path and name:match "^[%w_]+$" then
+      error(err, 2) -- a broken route file: its own file:line
+    end
     if not chunk then error(unknown_name("route", "routes", name, err), 2) end
     named_routes[name] = chunk()
   end
@@ -83,8 +84,12 @@ vs.vehicle = require "vehsim.vehicle"   -- vs.vehicle(t), vs.vehicle.load(path)
 -- afresh each time (a vehicle can be changed with v:set; a route cannot).
 function vs.vehicle.named(name)
   local path = type(name) == "string" and name:match "^[%w_]+$" and vs.data_dir .. "/vehicles/" .. name .. ".lua"
-  local f = path and io.open(path)
-  if not f then error(unknown_name("vehicle", "vehicles", name, "no such file"), 2) end
+  local f, err = nil, "a name is a string of letters, digits and _"
+  if path then
+    f, err = io.open(path)
+    err = err and "cannot open " .. err
+  end
+  if not f then error(unknown_name("vehicle", "vehicles", name, err), 2) end
   f:close()
   return vs.vehicle.load(path)
 end

@@ -21,17 +21,19 @@ local function listing(folder)
   return table.concat(names, ", ")
 end
 T.ok(listing "vehicles" == "demo4x4, okapi6x6", "the shipped vehicles (" .. listing "vehicles" .. ")")
-T.raises(function() vs.vehicle.named "demo" end, 'no vehicle named "demo"', "unknown vehicle")
+T.raises(function() vs.vehicle.named "demo" end, "no vehicle 'demo' (cannot open " .. vs.data_dir
+         .. "/vehicles/demo.lua: No such file or directory)", "unknown vehicle: the file looked for")
 T.raises(function() vs.vehicle.named "demo" end, "available: " .. listing "vehicles", "unknown vehicle lists the names")
 T.raises(function() vs.vehicle.named "demo4x4.geo" end, "available:", "an outline is no vehicle")
 T.raises(function() vs.vehicle.named "../vehicles/demo4x4" end, "available:", "names, not paths")
-T.raises(function() vs.vehicle.named(4) end, "no vehicle named 4", "not a string")
-T.raises(function() vs.route.named "belgian" end, 'no route named "belgian"', "unknown route")
+T.raises(function() vs.vehicle.named(4) end, "no vehicle 4 (a name is a string", "not a string")
+T.raises(function() vs.route.named "belgian" end, "no route 'belgian' (cannot open " .. vs.data_dir
+         .. "/routes/belgian.lua", "unknown route: the file looked for")
 T.raises(function() vs.route.named "belgian" end, "available: " .. listing "routes", "unknown route lists the names")
 T.ok(listing("routes"):find("belgian_paving", 1, true) ~= nil, "belgian_paving is shipped")
 T.ok(vs.route.named "ditch_bump" == vs.route.named "ditch_bump", "named routes are cached")
 
 -- the error is raised at the caller's line
 local ok, err = pcall(vs.vehicle.named, "nope")
-T.ok(not ok and err:find("no vehicle named", 1, true) ~= nil, "pcall sees the message")
+T.ok(not ok and err:find("no vehicle 'nope'", 1, true) ~= nil, "pcall sees the message")
 T.done()
