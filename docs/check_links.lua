@@ -19,13 +19,9 @@ local lfs = require "lfs"
 local here = debug.getinfo(1, "S").source:match "^@(.*)/[^/]*$" or "."
 local root = arg and arg[1] or (here .. "/..")
 
-local passed, failed = 0, 0
-local function check(ok, message)
-  if ok then passed = passed + 1 else
-    failed = failed + 1
-    io.stderr:write("FAIL ", message, "\n")
-  end
-end
+package.path = here .. "/../tests/lua/?.lua;" .. package.path
+local T = require "testlib" -- T.ok, T.done: "N passed, M failed" and the exit status
+local function check(ok, message) T.ok(ok, message) end
 
 local function exists(path) return lfs.attributes(path, "mode") ~= nil end
 local function read(path)
@@ -163,5 +159,4 @@ end
 check(links > 50, string.format("the pages have links (%d found)", links))
 check(citations > 10, string.format("the pages cite files (%d found)", citations))
 print(string.format("%d pages, %d links, %d cited files", #pages, links, citations))
-print(string.format("%d passed, %d failed", passed, failed))
-os.exit(failed == 0 and 0 or 1)
+T.done()
