@@ -174,7 +174,10 @@ if [ -n "$LUA" ]; then
   paths=$("$VEHSIM" --lua-path); rc=$?
   check "--lua-path succeeds" [ $rc -eq 0 ]
   check "--lua-path prints two export lines" [ "$(grep -c "^export LUA_C\?PATH='" <<<"$paths")" -eq 2 ]
-  out=$(eval "$paths"; LD_PRELOAD=${VEHSIM_TEST_PRELOAD:-} "$LUA" -e 'local vs = require "vehsim"
+  # a sanitized build's vehsim.so needs the sanitizer runtimes loaded first into
+  # the uninstrumented lua5.4 (the same ones vehsim links)
+  preload=$(ldd "$VEHSIM" | awk '/lib(a|ub)san\.so/ { print $3 }' | paste -sd: -)
+  out=$(eval "$paths"; LD_PRELOAD=$preload "$LUA" -e 'local vs = require "vehsim"
     print(vs.version, vs.route.named("ditch_bump"):length() > 0)' 2>&1)
   check "lua5.4 requires vehsim with them ($out)" [ "$out" = "$("$VEHSIM" -e 'io.write(vs.version)')	true" ]
 fi
