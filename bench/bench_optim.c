@@ -2,7 +2,7 @@
  * problems (tests/c/hs_problems.h): per problem and method the evaluations
  * used (every point, forward-difference points included — the number of
  * simulations a vehicle study would run) and the final error |f − f*|,
- * with "+" where OPTIMISER.md's pass criterion holds, "a" at a known second
+ * with "+" where docs/theory/optimisers.md's pass criterion holds, "a" at a known second
  * local minimum, "-" otherwise, "r" where the method refuses the problem.
  * Forward differences with the relative step; thesis defaults. Second
  * table: the evaluations each method needed to come within 1 % of f*

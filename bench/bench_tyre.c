@@ -1,4 +1,4 @@
-/* bench_tyre.c — cost of the sector tyre model (SECTOR_TYRE.md) against the
+/* bench_tyre.c — cost of the sector tyre model (docs/theory/sector-tyre.md) against the
  * point follower: ns per RK4 step of a whole simulation (four model
  * evaluations a step, two axles) for a 2-axle test vehicle at 30 km/h,
  * dt = 1 ms, on level road, over the 200 mm half-round bump and on an ISO 8608

@@ -6,6 +6,6 @@
 -- D/E class boundary), 0.01-4 cycle/m, 50 mm grid, phases from seed 2200
 -- (deterministic on every platform), 5 m fades at both ends of the random
 -- section, 10 m level lead-in and 20 m level run-out. Its height standard
--- deviation is about 46 mm (RIDE_COMFORT.md's formula).
+-- deviation is about 46 mm (docs/theory/ride-comfort.md's formula).
 return vs.route.iso8608{ gd = 2048e-6, length = 2200, dx = 0.05, seed = 2200,
                          n_min = 0.01, n_max = 4, fade = 5, lead_in = 10, run_out = 20 }

@@ -30,7 +30,7 @@ local elapsed = os.clock() - t0
 print(string.format("%s  (%.3f s of CPU for %d RK4 steps)", tostring(run), elapsed, run:summary().steps))
 print()
 
--- Table 4.3 of the thesis (CASES.md), beside ours
+-- Table 4.3 of the thesis (docs/theory/cases.md), beside ours
 local thesis = {
   { "wheel1.z", 0.016, -0.072, 0.040 },
   { "cg.az", 1.132, -4.507, 2.874 },

@@ -5,11 +5,11 @@
 -- measurements on the real vehicle, for the body's pitch rate and the front and
 -- second axles' suspension deflections; the three agreed (Vehsim2d ≈ DADS ≈
 -- measured). We have no measured data and no DADS results to compare against
--- (CASES.md: the thesis's figures are not available), and our Okapi is a
+-- (docs/theory/cases.md: the thesis's figures are not available), and our Okapi is a
 -- reconstruction (vehicles/okapi6x6.lua says how each value was made), so this
 -- script can only compare our two tyre models with each other: the point
 -- follower, which feels the bump only once the wheel centre is over it, and the
--- sector model (SECTOR_TYRE.md), which feels it as soon as the tyre's circle
+-- sector model (docs/theory/sector-tyre.md), which feels it as soon as the tyre's circle
 -- reaches it.
 --
 -- Writes (into out/, which must exist or is created here):

@@ -22,7 +22,7 @@
 -- Default geometry: vehicles/<name>.geo.lua for the vehicle's name in lower case without
 -- spaces or punctuation ("Demo 4x4" -> vehicles/demo4x4.geo.lua), else a plain box.
 --
--- Drawing (MODEL.md): the body is rigid; a geometry point (X, Y) is the body-frame point
+-- Drawing (docs/theory/model.md): the body is rigid; a geometry point (X, Y) is the body-frame point
 -- x_b = X + L, y_b = Y - h (L = body.cg.x, h = body.cg.h) and is drawn at
 --   Xw = c_x + x_b·cosθ + y_b·sinθ,  Yw = c_y - x_b·sinθ + y_b·cosθ,
 --   c_x = v·t - L, c_y = h + cg.z, θ = pitch.angle (nose-down positive).

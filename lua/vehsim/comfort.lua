@@ -1,4 +1,4 @@
--- vehsim.comfort — ride comfort (RIDE_COMFORT.md) on plain data and on runs.
+-- vehsim.comfort — ride comfort (docs/theory/ride-comfort.md) on plain data and on runs.
 --
 -- On plain data (w: "Wb", "Wk", "Wd", "Wc", "We", "Wj", "Wf", or nil / "none"):
 --   vs.comfort.weight(samples, dt, w)           -> weighted samples (exact W(f), FFT)
@@ -21,7 +21,7 @@
 --   run:weighted(target [, w]) -> the weighted channel (whole run)
 --   run:spectrum(channel [, opts]), run:psd(channel [, opts])   (opts also: weighting, t0, t1)
 -- Targets: "cg" = Wb-weighted cg.az, "pitch" = We-weighted pitch.acc, a measuring
--- point's name = its Wb-weighted <point>.az (INTERFACE.md); the channels
+-- point's name = its Wb-weighted <point>.az (docs/reference.md); the channels
 -- themselves ("cg.az", "pitch.acc", "<point>.az") take the same default; any
 -- other channel needs an explicit weighting (w = "none" for none), e.g.
 -- run:vdv("wheel1.az", nil, nil, "Wk").

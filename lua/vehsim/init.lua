@@ -110,7 +110,7 @@ vs.tyre = require "vehsim.tyre"  -- tyre contact rig tests; adds vs.plot.tyre_sw
 vs.show = require("vehsim.show").show
 vs.report = require "vehsim.report"
 vs.animation = require "vehsim.animation"; vs.animate = vs.animation.animate  -- side-view GIFs
-vs.minimize = require "vehsim.minimize"  -- vs.minimize{ f =, x0 =, ... } (INTERFACE.md)
+vs.minimize = require "vehsim.minimize"  -- vs.minimize{ f =, x0 =, ... } (docs/reference.md)
 local study = require "vehsim.study"
 vs.optimise, vs.optimize = study.optimise, study.optimise -- suspension studies over scenarios
 vs.sweep, vs.multistart = study.sweep, study.multistart   -- design-space maps, several starts

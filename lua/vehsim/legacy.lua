@@ -1,5 +1,5 @@
 -- vehsim.legacy — the thesis's numbered objective criteria (Table 4.2,
--- LEGACY_NUMBERS.md) as channel statistics of a run.
+-- docs/legacy-numbers.md) as channel statistics of a run.
 --
 -- legacy.criterion(n) -> { channel =, stat = "rms"|"min"|"max"|"vdv4h", ... }
 -- Criteria 1-4 are 4-hour VDVs (CG, CG pitch, MP1, MP2); from 5 on each

@@ -1,5 +1,5 @@
 -- vehsim.minimize — vs.minimize{...}: the generic optimisers on Lua functions
--- (INTERFACE.md "Optimisation"; OPTIMISER.md for the methods).
+-- (docs/reference.md "Optimisation"; docs/theory/optimisers.md for the methods).
 --
 -- local r = vs.minimize{ f = function(x) return (x[1] - 1)^2 + x[2]^2 end,
 --                        x0 = {0, 1}, lower = {-5, -5}, upper = {5, 5},
@@ -32,7 +32,7 @@ function Result.__tostring(r)
                          (" (" .. r.reason .. ")") or "")
 end
 
--- The thesis's lfopc.out (LEGACY_NUMBERS.md, thesis §4.1.6) from a result's
+-- The thesis's lfopc.out (docs/legacy-numbers.md, thesis §4.1.6) from a result's
 -- history: per phase "START OF PHASE", per step the gradient norm and X, the
 -- objective at each phase's first and last step, the final X per phase and
 -- the final inequality values C(j).

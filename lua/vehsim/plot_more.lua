@@ -5,7 +5,7 @@
 --   simulated: spring initial deflections after the equilibrium) with the range the run
 --   actually used drawn thick over the thin full curve, its ends marked (thesis Fig. 4.21).
 --   component: "spring" | "damper" | "bumpstop" | "tyre" (tyre stiffness) | "tyre_damping".
---   The component's own deflection (MODEL.md 2.31-2.37, tyre 2.22-2.23):
+--   The component's own deflection (docs/theory/model.md 2.31-2.37, tyre 2.22-2.23):
 --     spring    Δs = κs·δ + δs0   (δ = axle<i>.deflection, δs0 the spring's initial deflection)
 --     bumpstop  Δb = κb·δ + δb0
 --     damper    Δ̇d = κd·δ̇        (δ̇ = axle<i>.rate)

@@ -4,7 +4,7 @@
 --     output_dt = 0.01, t_end = 25, tyre = "point", equilibrium = "equal_springs_reset_bumpstops",
 --     initial = { q = {...}, qd = {...} } })
 -- run:channel "cg.az", run:rms "cg.az", run:min(name, t0, t1), run:max, run:mean
--- run:criterion(n)          the thesis's criterion n (1-172, LEGACY_NUMBERS.md)
+-- run:criterion(n)          the thesis's criterion n (1-172, docs/legacy-numbers.md)
 -- run:csv(path [, names])   channels as CSV (all by default), written atomically
 -- run:rcd(path)             the thesis's ride-comfort file: time, CG acc, pitch acc, MP1, MP2
 -- run:summary(), run:equilibrium()

@@ -31,7 +31,7 @@
 -- plot.tyre_spokes_run(run, axle, times, file, { route =, spokes =, title =, size = })
 --   the same at instants of a run (all on one road): wheel centre x = speed·t − (the
 --   axle's distance behind the front axle), height = wheel<i>.z + radius + tyre.initial
---   (MODEL.md 2.14), interpolated between output instants. The run does not carry its
+--   (docs/theory/model.md 2.14), interpolated between output instants. The run does not carry its
 --   road: give it as opts.route (nil: level road).
 local core = require "vehsim.core"
 local plot = require "vehsim.plot"

@@ -1,6 +1,6 @@
 -- vehsim.vehicle — vehicles: the vehicle file, property access, saving and loading.
 --
---   v = vs.vehicle(t)              build from a vehicle-file table (INTERFACE.md)
+--   v = vs.vehicle(t)              build from a vehicle-file table (docs/reference.md)
 --   v = vs.vehicle.load(path)      read a vehicle file (a Lua chunk returning such a table)
 --   v:get(path | n), v:set(path | n, value)   "axle2.damper.c3", "body.mass", legacy 1-255
 --   v:legacy(path) -> n | nil,  v:path(n) -> path,  v:parameters() -> { {path, value, legacy}... }
@@ -581,7 +581,7 @@ local function vehicle_file(v)
     line(3, "},")
   end
   line(0, "-- vehicle file written by vehsim %s; read it with vs.vehicle.load(path)", core.version)
-  line(0, "-- SI units; x behind the front axle, h above the ground (MODEL.md, INTERFACE.md)")
+  line(0, "-- SI units; x behind the front axle, h above the ground (docs/vehicles.md, docs/theory/model.md)")
   line(0, "return {")
   line(1, "name = %q,", t.name)
   line(1, "body = {")

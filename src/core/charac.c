@@ -1,5 +1,5 @@
 /* charac.c — validation, construction and scaling of characteristics
- * (see charac.h; ../shared/spec/MODEL.md eqs. 2.1-2.6). */
+ * (see charac.h; docs/theory/model.md eqs. 2.1-2.6). */
 #include "charac.h"
 
 #include <math.h>

@@ -3,7 +3,7 @@
  * Every spring, damper, bump stop, tyre stiffness and tyre damping of a vehicle
  * is one of these: a force as a function of a deflection (or deflection rate),
  * through the origin, given by six abscissas x1 < x2 < x3 < 0 < x4 < x5 < x6 and
- * six slopes c1..c6 (../shared/spec/MODEL.md, eqs. 2.1-2.6, with the thesis's
+ * six slopes c1..c6 (docs/theory/model.md, eqs. 2.1-2.6, with the thesis's
  * c3·x2 typo corrected to c3·x3). x1 and x6 only bound the prescribed range:
  * beyond x2 and x5 the end slopes c1 and c6 continue indefinitely.
  *

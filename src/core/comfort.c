@@ -1,5 +1,5 @@
 /* comfort.c — frequency weightings (exact analog W(f), applied on a zero-padded
- * FFT) and the ride-comfort measures of RIDE_COMFORT.md. See comfort.h for
+ * FFT) and the ride-comfort measures of docs/theory/ride-comfort.md. See comfort.h for
  * the method, its accuracy and what is thread-safe. */
 #include "comfort.h"
 
@@ -15,7 +15,7 @@
 #define VS_SQRT2 1.41421356237309504880
 #define VS_SQRT1_2 0.70710678118654752440
 
-/* RIDE_COMFORT.md's table; INFINITY marks a factor that is dropped. */
+/* docs/theory/ride-comfort.md's table; INFINITY marks a factor that is dropped. */
 typedef struct {
     const char *name;
     double f1, f2, f3, f4, q4, f5, q5, f6, q6, k;

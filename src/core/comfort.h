@@ -1,7 +1,7 @@
 /* comfort.h — ride comfort: frequency weightings and the measures built on
- * weighted accelerations (RIDE_COMFORT.md; BS 6841, ISO 2631-1, ISO 8041).
+ * weighted accelerations (docs/theory/ride-comfort.md; BS 6841, ISO 2631-1, ISO 8041).
  *
- * Weightings. Each W is the analog product K·Hh·Hl·Ht·Hs of RIDE_COMFORT.md
+ * Weightings. Each W is the analog product K·Hh·Hl·Ht·Hs of docs/theory/ride-comfort.md
  * evaluated exactly (vs_weighting_response). vs_weight applies it to a
  * sampled signal in the frequency domain: the signal is zero-padded, FFT'd
  * (FFTW), multiplied bin by bin by the exact complex W(f) and transformed
@@ -48,7 +48,7 @@ typedef enum vs_weighting {
     VS_WEIGHTING_COUNT
 } vs_weighting;
 
-/* "Wb", "Wk", ... (as RIDE_COMFORT.md spells them) or "none". Fills err with
+/* "Wb", "Wk", ... (as docs/theory/ride-comfort.md spells them) or "none". Fills err with
  * the bad name and the valid ones. */
 vs_status vs_weighting_parse(const char *name, vs_weighting *w, vs_error *err);
 const char *vs_weighting_name(vs_weighting w);

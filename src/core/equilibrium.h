@@ -1,4 +1,4 @@
-/* equilibrium.h — the static equilibrium a run starts from (MODEL.md
+/* equilibrium.h — the static equilibrium a run starts from (docs/theory/model.md
  * "Equilibrium", thesis §2.1.2 and §3.11).
  *
  * The static equations (v = 0, q̇ = 0, q̈ = 0) are solved by a damped Newton
@@ -43,7 +43,7 @@ typedef struct vs_equilibrium_result {
     vs_eval eval;              /* every force at equilibrium                  */
 } vs_equilibrium_result;
 
-/* Thesis's convergence test (MODEL.md): Σ|q̈ vertical| < 0.005 + 0.005·n_axles
+/* Thesis's convergence test (docs/theory/model.md): Σ|q̈ vertical| < 0.005 + 0.005·n_axles
  * and |q̈2| < 0.005. We iterate to VS_EQ_TOLERANCE (max |q̈|), far tighter. */
 #define VS_EQ_TOLERANCE 1e-9
 

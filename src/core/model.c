@@ -1,4 +1,4 @@
-/* model.c — forces and accelerations of the pitch-plane vehicle (MODEL.md;
+/* model.c — forces and accelerations of the pitch-plane vehicle (docs/theory/model.md;
  * the thesis's eqs. 2.7-2.46 with (2.46) corrected). The hot path of every
  * simulation: no allocation, no branches that depend on anything but the
  * state, the road and the characteristics. */
@@ -40,7 +40,7 @@ vs_status vs_model_init(vs_model *m, const vs_vehicle *v, const vs_route *route,
 }
 
 /* The wheel force of axle i from its tyre contact (2.21-2.28; the sector
- * model adds the direction φ and the area factor A, SECTOR_TYRE.md). */
+ * model adds the direction φ and the area factor A, docs/theory/sector-tyre.md). */
 static void tyre_force(vs_model *m, int i, double wy, double wqd, vs_axle_state *st)
 {
     const vs_tyre *ty = &m->veh.axle[i].tyre;
@@ -152,7 +152,7 @@ int vs_model_eval(vs_model *m, double t, const double *q, const double *qd, vs_e
         if (m->wheel_equation == VS_WHEEL_THESIS)
             out->qdd[2 + i] = apy + a_perp * ny; /* (2.46) as printed */
         else
-            out->qdd[2 + i] = apy + (a_perp - (nx * apx + ny * apy)) * ny; /* MODEL.md */
+            out->qdd[2 + i] = apy + (a_perp - (nx * apx + ny * apy)) * ny; /* docs/theory/model.md */
     }
     return bad_axle;
 }

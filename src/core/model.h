@@ -1,6 +1,6 @@
 /* model.h — the equations of motion of the pitch-plane vehicle.
  *
- * ../shared/spec/MODEL.md is the specification; equation numbers "(2.x)" are
+ * docs/theory/model.md explains the model; equation numbers "(2.x)" are
  * the thesis's. vs_model_eval is the simulation's inner loop: given time,
  * displacements q and velocities q̇ it computes every force and the
  * accelerations q̈, allocating nothing and calling nothing but the road
@@ -14,7 +14,7 @@
 
 typedef enum vs_tyre_model { VS_TYRE_POINT = 0, VS_TYRE_SECTOR = 1 } vs_tyre_model;
 
-/* Which form of the wheel equation (2.46): the corrected one of MODEL.md
+/* Which form of the wheel equation (2.46): the corrected one of docs/theory/model.md
  * (default), or the thesis's printed form, kept only to compare with
  * published Vehsim2d results. */
 typedef enum vs_wheel_equation { VS_WHEEL_CORRECTED = 0, VS_WHEEL_THESIS = 1 } vs_wheel_equation;
@@ -27,7 +27,7 @@ typedef struct vs_model {
     vs_wheel_equation wheel_equation;
     int n_axles, n_dof;
     double inv_mass, inv_inertia; /* 1/m1, 1/I */
-    /* per-axle geometry, constant during a run (MODEL.md "Kinematics") */
+    /* per-axle geometry, constant during a run (docs/theory/model.md "Kinematics") */
     double wheel_ahead[VS_MAX_AXLES]; /* d_i^w                              */
     double arm_length[VS_MAX_AXLES];  /* t_i (2.15)                         */
     double inv_arm_length[VS_MAX_AXLES]; /* 1/t_i, 1/m_{i+1}: no divisions in */

@@ -1,6 +1,6 @@
 /* optim.h — the problem and result every vehsim optimiser shares.
  *
- * Problem form (OPTIMISER.md, thesis 2.51–2.54):
+ * Problem form (docs/theory/optimisers.md, thesis 2.51–2.54):
  *     minimise f(x), x in R^n, subject to g_j(x) <= 0 (j < m), h_j(x) = 0 (j < r)
  *     and lower_k <= x_k <= upper_k.
  * The optimisers know nothing of vehicles: the caller gives C callbacks. One

@@ -1,4 +1,4 @@
-/* optim_dynq.c — Dynamic-Q (Snyman & Hay 2002) per OPTIMISER.md.
+/* optim_dynq.c — Dynamic-Q (Snyman & Hay 2002) per docs/theory/optimisers.md.
  *
  * At the iterate xⁱ (evaluated with gradients: one batch of n + 1 points
  * through the shared layer, optim_fd.c) every function c ∈ {f, g_j, h_j} is
@@ -8,9 +8,9 @@
  * is solved by LFOPC on these analytic functions (exact gradients, no
  * simulations), and the subproblem's solution is the trial point.
  *
- * Choices (OPTIMISER.md asks to document every one):
+ * Choices (each documented here, as docs/theory/optimisers.md says):
  *  1. Curvatures. a_c = 2[c(xᵖ) − c(xⁱ) − ∇c(xⁱ)ᵀ(xᵖ − xⁱ)] / ‖xᵖ − xⁱ‖²,
- *     the formula of OPTIMISER.md, for f and every g_j, h_j, where xᵖ is
+ *     the formula of docs/theory/optimisers.md, for f and every g_j, h_j, where xᵖ is
  *     the previous iterate (a = 0 at x0). A non-finite value (an infinite
  *     g, allowed as "far outside") keeps the old curvature. Constraint
  *     curvatures may be negative; f's is floored at

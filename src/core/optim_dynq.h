@@ -1,4 +1,4 @@
-/* optim_dynq.h — Dynamic-Q (Snyman & Hay 2002; OPTIMISER.md "Dynamic-Q"):
+/* optim_dynq.h — Dynamic-Q (Snyman & Hay 2002; docs/theory/optimisers.md "Dynamic-Q"):
  * successive spherical quadratic approximations of f, g_j and h_j, built
  * from one forward-difference sweep (n + 1 points in one batch) per
  * iterate, each approximate subproblem solved by LFOPC (optim_lfopc.c)

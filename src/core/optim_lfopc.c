@@ -1,5 +1,5 @@
 /* optim_lfopc.c — LFOP (Snyman 1982, 1983) and LFOPC (Snyman 2000) per
- * OPTIMISER.md, with the thesis's defaults (Fig. 4.6): xmu 100, xmumax 1e4,
+ * docs/theory/optimisers.md, with the thesis's defaults (Fig. 4.6): xmu 100, xmumax 1e4,
  * εx 1e-3, εg 1e-5, δ 1, 1000 steps per phase; m = 3, δ1 = 0.001, j = 2.
  *
  * LFOP follows a unit particle in the force field a = −∇F with the
@@ -8,8 +8,8 @@
  * penalty function P(x, μ) = f + Σ μ·h² + Σ β_j·g_j² in three phases:
  * μ0 = xmu, μ1 = xmumax, then μ1·(Σ h² + Σ_active g²) alone.
  *
- * Choices where the public descriptions disagree (OPTIMISER.md asks to
- * choose and document):
+ * Choices where the public descriptions disagree (docs/theory/optimisers.md, LFOP; each
+ * chosen and documented here):
  *  - Interference: the midpoint is taken between the rejected point and the
  *    last ACCEPTED point x_k, and the averaged velocity (v_{k+1} + v_k)/4
  *    becomes the velocity the trajectory continues from, so step 8 is
@@ -25,9 +25,9 @@
  * Hock–Schittkowski problems of tests/c/test_optim.c (options.literal = 1
  * switches all of them off):
  *  1. The s >= m halving runs at every step, not only on step-limited ones
- *     (OPTIMISER.md measure 1): an oscillation across a narrow penalty
+ *     (docs/theory/optimisers.md, LFOP, measure 1): an oscillation across a narrow penalty
  *     valley is not always step-limited.
- *  2. Phase 1 uses δ/10 (measure 2): μ is 100 times larger, so the penalty
+ *  2. Phase 1 uses δ/10 (docs/theory/optimisers.md, measure 2): μ is 100 times larger, so the penalty
  *     valley is 10 times narrower and full-length steps only bounce.
  *  3. Phase 2 starts with δ2 = 2·max(|c_j|/‖∇c_j‖) over the active
  *     constraints c (the distance to them, linearised), εx scaled by δ2/δ

@@ -1,5 +1,5 @@
 /* optim_lfopc.h — Snyman's leap-frog method LFOP and its constrained,
- * three-phase form LFOPC (OPTIMISER.md; thesis §2.2 and appendix A.5).
+ * three-phase form LFOPC (docs/theory/optimisers.md; thesis §2.2 and appendix A.5).
  * Called through vs_optim_minimize("lfopc", ...) (optim.h); the per-step
  * history (phase, step, x, F, ||grad F||, Δt) is what the vehicle layer
  * writes as the thesis's lfopc.out. Deviations from the literal algorithm

@@ -1,5 +1,5 @@
 /* optim_nlopt.h — NLopt's algorithms behind vehsim's problem struct
- * (optim.h), the peers LFOPC is compared with (OPTIMISER.md "Peers"):
+ * (optim.h), the peers LFOPC is compared with (docs/theory/optimisers.md "Peers: NLopt"):
  *   nlopt.slsqp   sequential quadratic programming (g, h, bounds)
  *   nlopt.ccsaq   conservative convex separable quadratic approximations
  *   nlopt.mma     method of moving asymptotes (both: g and bounds; h through

@@ -3,7 +3,7 @@
  * Every generator fills a vs_profile of (x, height) points, SI units (m), with
  * x strictly increasing from x = 0. Every road starts with a level lead-in at
  * height 0 and ends with a level run-out, so that a vehicle starts on level
- * ground under all wheels and its motion can die out (CASES.md, "Routes").
+ * ground under all wheels and its motion can die out (docs/theory/cases.md, "The roads").
  *
  * The points are later fed to a natural cubic spline (route.h), which cannot
  * follow a slope discontinuity: it overshoots over a few intervals either side
@@ -110,7 +110,7 @@ vs_status vs_road_ditch_bump(double lead_in, double ditch_depth, double ditch_wi
                              double gap, double bump_height, double bump_width,
                              double run_out, vs_profile *out, vs_error *err);
 
-/* ISO 8608 random road (RIDE_COMFORT.md, "ISO 8608 road roughness"). */
+/* ISO 8608 random road (docs/theory/ride-comfort.md, "ISO 8608 road roughness"). */
 typedef struct vs_iso8608 {
     double gd_n0;   /* G_d(n0), m^3, at n0 = 0.1 cycle/m (vs_iso8608_class_gd)  */
     double length;  /* m, the random section = one period of the synthesis      */

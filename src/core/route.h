@@ -1,4 +1,4 @@
-/* route.h — a road profile as a natural cubic spline (MODEL.md, "Road").
+/* route.h — a road profile as a natural cubic spline (docs/theory/model.md, "Road").
  *
  * A route is built once from (x, height) points — sorted, duplicates nudged
  * apart or refused, at least 3 — and queried millions of times by a

@@ -1,4 +1,4 @@
-/* run.c — simulation runs (see run.h; MODEL.md "Integration", "Outputs"). */
+/* run.c — simulation runs (see run.h; docs/theory/model.md "Integration", "Outputs"). */
 #include "run.h"
 
 #include <math.h>

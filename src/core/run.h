@@ -2,7 +2,7 @@
  *
  * vs_simulate copies the vehicle into a model, finds its equilibrium (or
  * starts where asked), integrates with classical RK4 at step dt and records
- * every channel of INTERFACE.md at each output instant t = k·output_dt.
+ * every channel of docs/reference.md ("Runs") at each output instant t = k·output_dt.
  * Channels are stored channel by channel (contiguous arrays), which is what
  * statistics, ride-comfort filters and CSV writers want. */
 #ifndef VS_RUN_H

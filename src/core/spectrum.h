@@ -1,4 +1,4 @@
-/* spectrum.h — frequency content of a channel through FFTW (RIDE_COMFORT.md
+/* spectrum.h — frequency content of a channel through FFTW (docs/theory/ride-comfort.md
  * "Spectra"): the single-sided amplitude spectrum (no window by default, as
  * the thesis §3.13 does) and the Welch power spectral density (Hann window,
  * the caller's segment length and overlap).

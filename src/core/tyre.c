@@ -1,5 +1,5 @@
 /* tyre.c — point-follower and sector tyre contact (see tyre.h;
- * ../shared/spec/SECTOR_TYRE.md).
+ * docs/theory/sector-tyre.md).
  *
  * The sector model follows the specification's construction with one
  * refinement: the 40 spoke directions (and midway directions between them)

@@ -1,6 +1,6 @@
 /* tyre.h — where a tyre touches the road, and how much it is squashed.
  *
- * Two models (MODEL.md "Forces", SECTOR_TYRE.md): the point follower feels
+ * Two models (docs/theory/model.md "Forces", docs/theory/sector-tyre.md): the point follower feels
  * the road under the wheel centre only; the sector model finds the whole
  * region where the tyre's circle dips below the road and takes the
  * resultant deflection, its direction φ and an area factor A from it, so
@@ -29,7 +29,7 @@ typedef struct vs_tyre_contact {
 void vs_tyre_point(const vs_route *route, vs_route_cursor *cursor, double r, double wx,
                    double wy, double vx, double vy, vs_tyre_contact *out);
 
-/* Sector model (SECTOR_TYRE.md) with n_spokes sample directions. */
+/* Sector model (docs/theory/sector-tyre.md) with n_spokes sample directions. */
 void vs_tyre_sector(const vs_route *route, vs_route_cursor *cursor, double r, int n_spokes,
                     double wx, double wy, double vx, double vy, vs_tyre_contact *out);
 

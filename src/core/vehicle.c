@@ -1,5 +1,5 @@
 /* vehicle.c — validation of vehicle data and the parameter registry: paths
- * and the thesis's legacy numbers 1-255 (see vehicle.h, LEGACY_NUMBERS.md). */
+ * and the thesis's legacy numbers 1-255 (see vehicle.h, docs/legacy-numbers.md). */
 #include "vehicle.h"
 
 #include <math.h>

@@ -3,9 +3,9 @@
  * A vs_vehicle is a plain struct without pointers, so copying it is an
  * assignment: worker threads each take their own copy, design variables are
  * applied to a copy, and nothing is shared. Every field is SI and named as in
- * ../shared/spec/MODEL.md and INTERFACE.md's vehicle file. Parameters are also
+ * docs/theory/model.md and the vehicle file of docs/vehicles.md. Parameters are also
  * reachable by path ("axle2.damper.c3") and by the thesis's legacy numbers
- * 1-255 (LEGACY_NUMBERS.md) through vs_vehicle_param_*. */
+ * 1-255 (docs/legacy-numbers.md) through vs_vehicle_param_*. */
 #ifndef VS_VEHICLE_H
 #define VS_VEHICLE_H
 
@@ -17,10 +17,10 @@
 #define VS_MAX_POINTS 16
 #define VS_NAME_MAX 64
 #define VS_MAX_DOF (2 + VS_MAX_AXLES)
-#define VS_GRAVITY 9.81 /* m/s², as the thesis (MODEL.md) */
+#define VS_GRAVITY 9.81 /* m/s², as the thesis (docs/theory/model.md) */
 
 /* A spring, damper or bump stop: characteristic, geometric ratio κ, count n
- * and (spring, bump stop) initial deflection δ (MODEL.md 2.31-2.37). */
+ * and (spring, bump stop) initial deflection δ (docs/theory/model.md 2.31-2.37). */
 typedef struct vs_element {
     vs_charac ch;
     double ratio;   /* κ > 0                                             */
@@ -69,7 +69,7 @@ typedef struct vs_vehicle {
  * the field by its path ("axle2.tyre.radius = -0.6 must be > 0"). */
 vs_status vs_vehicle_validate(const vs_vehicle *v, vs_error *err);
 
-/* d_i^w: distance of wheel i (0-based) ahead of the CG (MODEL.md 2.10-2.13). */
+/* d_i^w: distance of wheel i (0-based) ahead of the CG (docs/theory/model.md 2.10-2.13). */
 double vs_vehicle_wheel_ahead(const vs_vehicle *v, int i);
 
 /* Total weight (N) of body and axles. */
@@ -95,7 +95,7 @@ typedef struct vs_param {
 vs_status vs_vehicle_param_find(const vs_vehicle *v, const char *path, vs_param *p,
                                 vs_error *err);
 
-/* Resolve a legacy parameter number 1-255 (LEGACY_NUMBERS.md). */
+/* Resolve a legacy parameter number 1-255 (docs/legacy-numbers.md). */
 vs_status vs_vehicle_param_legacy(const vs_vehicle *v, int number, vs_param *p,
                                   vs_error *err);
 

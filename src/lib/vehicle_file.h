@@ -1,6 +1,6 @@
 /* vehicle_file.h — read a vehsim vehicle file from C (library vehsim_lua).
  *
- * Vehicle files (vehicles/demo4x4.lua, INTERFACE.md) are Lua chunks that
+ * Vehicle files (vehicles/demo4x4.lua, docs/reference.md) are Lua chunks that
  * return a table. This function reads one exactly as vs.vehicle.load does in
  * Lua: a private Lua state runs the file in vehsim's sandbox (math, string,
  * table and vs.characteristic only), vehsim/vehicle.lua checks and completes

@@ -127,7 +127,7 @@ static void read_sim_options(lua_State *L, int index, const vs_vehicle *v, vs_si
     lua_pop(L, 1);
 }
 
-/* The equilibrium report as a Lua table (INTERFACE.md). */
+/* The equilibrium report as a Lua table (docs/reference.md). */
 static void push_equilibrium(lua_State *L, const vs_equilibrium_result *e, const vs_vehicle *v)
 {
     lua_createtable(L, 0, 10);

@@ -501,7 +501,7 @@ static const hs_problem hs_problems[] = {
 
 #define HS_COUNT ((int)(sizeof hs_problems / sizeof hs_problems[0]))
 
-/* The pass criterion of OPTIMISER.md. */
+/* The pass criterion of docs/theory/optimisers.md. */
 static int hs_pass(const hs_problem *pb, double f, double max_violation)
 {
     return fabs(f - pb->fstar) <= 1e-3 * fmax(1.0, fabs(pb->fstar)) && max_violation < 1e-3;

@@ -1,6 +1,6 @@
 /* test_charac.c — characteristics against an independent formulation.
  *
- * MODEL.md writes F(x) with break-point formulas (2.1-2.6). The same function
+ * docs/theory/model.md writes F(x) with break-point formulas (2.1-2.6). The same function
  * is the integral of its piecewise-constant slope from 0 to x; the tests
  * compute that integral interval by interval (an independent route to the same
  * numbers) and compare. */

@@ -15,7 +15,7 @@ static const vs_weighting ALL[] = {VS_WEIGHTING_WB, VS_WEIGHTING_WK, VS_WEIGHTIN
                                    VS_WEIGHTING_WE, VS_WEIGHTING_WJ, VS_WEIGHTING_WF};
 #define N_ALL (sizeof ALL / sizeof ALL[0])
 
-/* RIDE_COMFORT.md: |W| at 100 rad/s, 4 significant figures (± half a unit). */
+/* docs/theory/ride-comfort.md: |W| at 100 rad/s, 4 significant figures (± half a unit). */
 static void test_check_values(void)
 {
     double f = 100.0 / (2.0 * PI);

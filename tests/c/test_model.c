@@ -1,7 +1,7 @@
 /* test_model.c — the equations of motion against independent truths:
  *  - the eigenfrequencies of the textbook linear 4-DOF half car (bounce,
  *    pitch, two wheel hops), measured from free vibration in each mode,
- *    within 0.2 % (MODEL.md);
+ *    within 0.2 % (docs/theory/model.md);
  *  - static wheel loads that sum to the total weight, for every equilibrium
  *    option, 2-4 axles, trailing and leading arms;
  *  - "reset bump stops" leaving the bump stops at their prescribed clearance,
@@ -128,7 +128,7 @@ static void half_car_eigenfrequencies(vs_wheel_equation form)
         printf("mode %d: textbook %.5f Hz, vehsim (%s 2.46) %.5f Hz (%+.4f %%)\n", mode, f_exact,
                form == VS_WHEEL_THESIS ? "thesis" : "corrected", f, 100 * (f / f_exact - 1));
         if (form == VS_WHEEL_CORRECTED)
-            CHECK_REL(f, f_exact, 0.002); /* MODEL.md: better than 0.2 % */
+            CHECK_REL(f, f_exact, 0.002); /* docs/theory/model.md: better than 0.2 % */
         else if (mode < 2)
             CHECK(fabs(f / f_exact - 1) > 0.002); /* the printed form counts the body twice */
         free(eta);

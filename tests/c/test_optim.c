@@ -3,11 +3,11 @@
  * (batch, backward step at the upper bound, floor), evaluation counting,
  * clean stops, history, and the error messages.
  *
- * LFOPC must pass every problem (OPTIMISER.md's criterion) with forward
+ * LFOPC must pass every problem (docs/theory/optimisers.md's criterion) with forward
  * differences and with analytic gradients where the problem has them,
  * except the "known hard" list below, each with its reason; the table and
  * the pass rate are printed. The NLopt peers run on the same problems:
- * they must run, and must pass the OPTIMISER.md problems where the method
+ * they must run, and must pass the docs/theory/optimisers.md problems where the method
  * applies. */
 #include <float.h>
 #include <math.h>
@@ -128,7 +128,7 @@ static const struct {
     {33, "second local minimum f = -4 at (0, 0, 2), which nlopt.slsqp and mma also reach"},
     {34, "slow: sliding along the curved x2 = exp(x1), x3 = exp(x2) valley with f = -x1 "
          "linear; 1000 steps per phase are not enough (passes with max_steps = 10000)"},
-    {100, "the slowly converging seven-variable problem of OPTIMISER.md: x^6 and x^4 terms "
+    {100, "the slowly converging seven-variable problem of docs/theory/optimisers.md: x^6 and x^4 terms "
           "and a curved active constraint (passes with max_steps = 10000)"},
     {0, NULL},
 };
@@ -141,7 +141,7 @@ static const char *hard_reason(int id)
     return NULL;
 }
 
-/* the OPTIMISER.md problems */
+/* the docs/theory/optimisers.md problems */
 static int core_problem(int id)
 {
     return id == 1 || id == 2 || id == 3 || id == 4 || id == 5 || id == 6 || id == 21 || id == 35;
@@ -216,7 +216,7 @@ static void test_hs_nlopt(void)
             printf("HS%-4d %10ld %12.3e %10.2e %6s  %s\n", pb->id, r.evaluations, r.error,
                    r.violation, r.pass ? "pass" : (r.alt ? "alt" : "fail"), r.reason);
             CHECK(r.ok);
-            /* the OPTIMISER.md problems, where the method applies */
+            /* the docs/theory/optimisers.md problems, where the method applies */
             if (core_problem(pb->id) && pb->id != 2 && strcmp(method, "nlopt.slsqp") == 0)
                 CHECK(r.pass);
         }
@@ -432,7 +432,7 @@ static const struct {
 
 /* Dynamic-Q beside LFOPC, both with forward differences, on every problem:
  * the table (evaluations, error, pass) is printed; asserted: Dynamic-Q
- * passes at least as many OPTIMISER.md problems as LFOPC (HS2's second
+ * passes at least as many docs/theory/optimisers.md problems as LFOPC (HS2's second
  * local minimum counted as correct for both, as above) and needs fewer
  * evaluations on them in total. */
 static void test_hs_dynq(void)
@@ -441,7 +441,7 @@ static void test_hs_dynq(void)
     vs_optim_options_default(&o);
     int runs = 0, passes = 0, lf_passes = 0, core_dq = 0, core_lf = 0, fewer = 0, n_core = 0;
     long ev_dq = 0, ev_lf = 0, core_ev_dq = 0, core_ev_lf = 0;
-    printf("\nDynamic-Q beside LFOPC (forward differences, defaults; * = OPTIMISER.md problem)\n");
+    printf("\nDynamic-Q beside LFOPC (forward differences, defaults; * = docs/theory/optimisers.md problem)\n");
     printf("%-7s %9s %10s %5s   %9s %10s %5s  %s\n", "HS", "dq evals", "|f - f*|", "", "lf evals",
            "|f - f*|", "", "dynamic-q reason");
     for (int i = 0; i < HS_COUNT; i++) {
@@ -475,12 +475,12 @@ static void test_hs_dynq(void)
     }
     printf("Dynamic-Q: %d / %d passed (LFOPC %d), %ld evaluations in all (LFOPC %ld)\n", passes,
            runs, lf_passes, ev_dq, ev_lf);
-    printf("OPTIMISER.md problems: Dynamic-Q %d / %d, LFOPC %d / %d; evaluations %ld against "
+    printf("docs/theory/optimisers.md problems: Dynamic-Q %d / %d, LFOPC %d / %d; evaluations %ld against "
            "%ld; fewer on %d of %d\n",
            core_dq, n_core, core_lf, n_core, core_ev_dq, core_ev_lf, fewer, n_core);
     for (int i = 0; dynq_hard[i].why; i++)
         printf("  dynamic-q known hard: HS%d — %s\n", dynq_hard[i].id, dynq_hard[i].why);
-    /* HS1 is the one OPTIMISER.md problem Dynamic-Q misses (dynq_hard) */
+    /* HS1 is the one docs/theory/optimisers.md problem Dynamic-Q misses (dynq_hard) */
     CHECK(core_dq >= core_lf - 1);
     CHECK(core_ev_dq < core_ev_lf);
     CHECK(2 * fewer > n_core);

@@ -1,6 +1,6 @@
 /* test_road_gen.c — the road generators against their geometry, and the
  * ISO 8608 synthesis against the variance formula, a direct cosine sum and
- * its spectrum (RIDE_COMFORT.md, "ISO 8608 road roughness"). */
+ * its spectrum (docs/theory/ride-comfort.md, "ISO 8608 road roughness"). */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L /* clock_gettime; the CMake tree defines it too */
 #endif
@@ -421,7 +421,7 @@ static void test_iso_variance(void)
         vs_profile f, r;
         CHECK(vs_road_iso8608_field(&p, &f, &err) == VS_OK);
         CHECK(vs_road_iso8608(&p, &r, &err) == VS_OK);
-        /* sigma^2 = Gd(n0) n0^2 (1/n_min - 1/n_max)  (RIDE_COMFORT.md) */
+        /* sigma^2 = Gd(n0) n0^2 (1/n_min - 1/n_max)  (docs/theory/ride-comfort.md) */
         double s2 = gd * 0.01 * (1 / 0.01 - 1 / 4.0);
         /* the harmonic sum's exact variance: sum_i Gd(n_i) dn, i = 22..8800 */
         double dn = 1 / 2200.0, sum = 0;

@@ -1,4 +1,4 @@
-/* test_tyre.c — the sector tyre's required behaviour (SECTOR_TYRE.md):
+/* test_tyre.c — the sector tyre's required behaviour (docs/theory/sector-tyre.md):
  *  - level road: the point follower's deflection, φ = 0, A = 1, same rate, to
  *    rounding, for deflections up to 0.3·r and any set of spoke directions;
  *  - long waves (≫ 2πr): within 2 % of the point follower;

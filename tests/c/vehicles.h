@@ -9,7 +9,7 @@
 /* A linear vehicle of n axles: spring k, damper c, tyre kt per axle (counts
  * 1, ratios 1), arms of length d (negative: leading) and height e. The CG
  * sits at the loaded wheel-centre height when e = 0 ("horizontal arms at CG
- * height", MODEL.md's eigenfrequency test). */
+ * height", docs/theory/model.md's eigenfrequency test). */
 static inline vs_vehicle test_vehicle(int n_axles, double k, double c, double kt, double d,
                                       double e)
 {

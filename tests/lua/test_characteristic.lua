@@ -1,10 +1,10 @@
 -- Characteristics through the Lua API: construction, evaluation against the
--- break-point formulas of MODEL.md (2.1-2.6) worked by hand, scaling, and the
+-- break-point formulas of docs/theory/model.md (2.1-2.6) worked by hand, scaling, and the
 -- messages bad input gets.
 package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
 
--- Okapi "Damper_new" (CASES.md; c1, c6 reconstructed)
+-- Okapi "Damper_new" (docs/theory/cases.md; c1, c6 reconstructed)
 local damper = vs.characteristic{ x = {-5, -2.5, -0.2, 0.55, 2.5, 5},
                                   c = {2000, 3310, 16175, 11818, 37368, 20000} }
 

@@ -6,7 +6,7 @@ local vs = require "vehsim"
 
 -- ---- plain data ----------------------------------------------------------------------
 
--- |W| at 100 rad/s (RIDE_COMFORT.md, 4 significant figures)
+-- |W| at 100 rad/s (docs/theory/ride-comfort.md, 4 significant figures)
 local f100 = 100 / (2 * math.pi)
 T.near((vs.comfort.response("Wb", f100)), 0.8126, 5e-5, "|Wb| at 100 rad/s")
 T.near((vs.comfort.response("Wd", f100)), 0.1261, 5e-5, "|Wd| at 100 rad/s")
@@ -122,7 +122,7 @@ T.rel(run:vdv("wheel1.az", nil, nil, "Wk"), vs.comfort.vdv(run:channel "wheel1.a
 T.rel(run:vdv("wheel1.az", { weighting = "none" }), vs.comfort.vdv(run:channel "wheel1.az", rdt), 1e-12, "options form, none")
 T.rel(run:rms_weighted "cg", vs.comfort.rms(run:channel "cg.az", rdt, "Wb"), 1e-12, "run:rms_weighted")
 T.rel(run:mtvv "cg", vs.comfort.mtvv(run:channel "cg.az", rdt, "Wb"), 1e-12, "run:mtvv")
--- criteria 1-4 (LEGACY_NUMBERS.md): VDV(4h) of cg, pitch, mp1, mp2
+-- criteria 1-4 (docs/legacy-numbers.md): VDV(4h) of cg, pitch, mp1, mp2
 for i, target in ipairs { "cg", "pitch", "mp1", "mp2" } do
   T.rel(run:criterion(i), run:vdv4h(target), 1e-15, "criterion " .. i .. " = vdv4h " .. target)
 end

@@ -85,7 +85,7 @@ local sum2, n = 0, 0
 for i = 1, #ys do sum2 = sum2 + ys[i] ^ 2; n = n + 1 end
 -- 500 m with 10 m lead-in, 20 m run-out and 5 m fades: rms over the whole
 -- road is below the field's by about sqrt(475/530); the field's σ is 16.2 mm
--- (RIDE_COMFORT.md: σ ≈ 16 mm for class C over 0.01-4 cycle/m)
+-- (docs/theory/ride-comfort.md: σ ≈ 16 mm for class C over 0.01-4 cycle/m)
 T.near(math.sqrt(sum2 / n), 0.0162 * math.sqrt(475 / 530), 0.0162 * 0.15, "class C roughness")
 
 -- concatenation: continuous, lengths add

@@ -1,5 +1,5 @@
 -- Vehicles through the Lua API: the vehicle file, the parameter registry (paths and
--- the legacy numbers of LEGACY_NUMBERS.md), property access, copies, files, and the
+-- the legacy numbers of docs/legacy-numbers.md), property access, copies, files, and the
 -- messages bad input gets.
 package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
