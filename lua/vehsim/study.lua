@@ -36,10 +36,10 @@
 -- lfopc.grf (the thesis's formats), manifest.lua, optimised_vehicle.lua,
 -- convergence plots, the characteristics and the Table 4.3 report of
 -- baseline and optimum side by side (compare_<k>.txt/.csv per scenario).
+local checkpoint = require "vehsim.checkpoint"
 local core = require "vehsim.core"
 local files = require "vehsim.files"
 local legacy = require "vehsim.legacy"
-local lfs = require "lfs"
 local minimize = require "vehsim.minimize"
 
 -- the `vs` namespace, looked up when a study runs (it is being built while
@@ -64,30 +64,6 @@ local function check_fields(t, allowed, what)
 end
 
 local function set(list) local s = {} for _, k in ipairs(list) do s[k] = true end return s end
-
--- ---- hashing (manifest, checkpoint identity): FNV-1a, 64 bits ------------------------
-
-local function fnv1a(s)
-  local h = -3750763034362895579 -- 14695981039346656037 as a signed 64-bit integer
-  for i = 1, #s do
-    h = h ~ s:byte(i)
-    h = h * 1099511628211
-  end
-  return string.format("%016x", h)
-end
-
-local function hash_vehicle(v)
-  local parts = {}
-  for _, p in ipairs(v:parameters()) do parts[#parts + 1] = p.path .. "=" .. string.format("%a", p.value) end
-  return fnv1a(table.concat(parts, ";"))
-end
-
-local function hash_route(r)
-  local x, y = r:points()
-  local parts = {}
-  for i = 1, #x do parts[i] = string.format("%a,%a", x[i], y[i]) end
-  return fnv1a(table.concat(parts, ";"))
-end
 
 -- ---- the study definition --------------------------------------------------------------
 
@@ -208,31 +184,6 @@ end
 
 -- ---- output files ----------------------------------------------------------------------
 
-local function mkdir_p(dir)
-  local path = ""
-  for part in dir:gmatch "[^/]+" do
-    path = (path == "" and (dir:sub(1, 1) == "/" and "/" or "") or path .. "/") .. part
-    lfs.mkdir(path)
-  end
-  if lfs.attributes(dir, "mode") ~= "directory" then fail("output: cannot create directory '%s'", dir) end
-end
-
-local function serialize(value, indent)
-  indent = indent or ""
-  local t = type(value)
-  if t == "string" then return string.format("%q", value) end
-  if t == "number" then return math.type(value) == "integer" and tostring(value) or string.format("%.17g", value) end
-  if t ~= "table" then return tostring(value) end
-  local keys, parts = {}, {}
-  for k in pairs(value) do keys[#keys + 1] = k end
-  table.sort(keys, function(a, b) return tostring(a) < tostring(b) end)
-  for _, k in ipairs(keys) do
-    local key = type(k) == "string" and k:match "^[%a_][%w_]*$" and k or "[" .. serialize(k) .. "]"
-    parts[#parts + 1] = indent .. "  " .. key .. " = " .. serialize(value[k], indent .. "  ")
-  end
-  return "{\n" .. table.concat(parts, ",\n") .. "\n" .. indent .. "}"
-end
-
 local function show_x(x)
   local t = {}
   for i, v in ipairs(x) do t[i] = string.format("%.6g", v) end
@@ -302,6 +253,61 @@ function M.evaluate(ctx, points)
   return results
 end
 
+-- ---- the checkpoint's files ---------------------------------------------------------------
+
+-- history.csv: evaluation, the exact X, F and g (hex floats, what a resumed
+-- study answers from), the same in decimal for people, the row's seal
+local function history_layout(vars, constraints)
+  local head = { "evaluation", "x_exact", "F", "g_exact" }
+  for _, var in ipairs(vars) do head[#head + 1] = var.name end
+  head[#head + 1] = "objective"
+  for _, c in ipairs(constraints) do head[#head + 1] = c.name end
+  head[#head + 1] = "check"
+  return { header = table.concat(head, ","), counter = true, x_cell = 2, n_x = #vars, f_cell = 3, g_cell = 4,
+           n_g = #constraints }
+end
+
+-- lfopc.grf (thesis §4.1.6), a record per evaluation: F; the number of F(i);
+-- "weight value" pairs; n; X
+local function grf_record(F, terms, x)
+  terms = terms or { { weight = 1, value = F } }
+  local rec = { string.format("%.7E", F), tostring(#terms) }
+  for _, term in ipairs(terms) do rec[#rec + 1] = string.format("%.7E %.7E", term.weight, term.value) end
+  rec[#rec + 1] = tostring(#x)
+  for k = 1, #x do rec[#rec + 1] = string.format("%.7E", x[k]) end
+  return table.concat(rec, "\n") .. "\n"
+end
+
+-- The bytes of lfopc.grf that hold its first `count` records (nil, why when
+-- it holds fewer): on resume the file is cut to the rows history.csv keeps.
+local function grf_keep(text, count)
+  local pos = 1
+  local function line()
+    local nl = text:find("\n", pos, true)
+    if not nl then return nil end
+    local l = text:sub(pos, nl - 1)
+    pos = nl + 1
+    return l
+  end
+  for r = 1, count do
+    local ok = line() and true
+    local m = ok and math.tointeger(tonumber(line()))
+    for _ = 1, m or 0 do ok = ok and line() ~= nil end
+    local n = ok and m and math.tointeger(tonumber(line()))
+    for _ = 1, n or 0 do ok = ok and line() ~= nil end
+    if not (ok and m and n) then return nil, string.format("it holds %d complete records for %d rows", r - 1, count) end
+  end
+  return pos - 1
+end
+
+-- the progress callback, keeping every step for lfopc.out
+local function steps_into(steps, report)
+  return function(info)
+    steps[#steps + 1] = info
+    return report(info)
+  end
+end
+
 -- ---- the study ---------------------------------------------------------------------------
 
 local STUDY_FIELDS = set { "vehicle", "scenarios", "variables", "objective", "criteria", "constraints",
@@ -351,92 +357,47 @@ function M.optimise(study)
   local progress = study.progress
   if progress == nil then progress = core.is_terminal(2) end
 
-  -- the checkpoint's identity: everything that decides the numbers
-  local route_hashes = {}
-  for k, s in ipairs(scenarios) do route_hashes[k] = hash_route(s.route) end
-  local var_desc = {}
+  local ctx = { vehicle = v, vars = vars, scenarios = scenarios, objective = objective,
+                constraints = constraints, label = "optimise" }
+  -- the output directory and its checkpoint: the points already evaluated,
+  -- trusted only when every input is unchanged and the first one re-evaluates
+  -- to the same bits
+  local ck <close> = checkpoint.open {
+    label = "optimise", dir = dir, resume = study.resume,
+    identity = checkpoint.study_identity { objective = study.criteria or study.objective,
+                                           constraints = study.constraints or {}, vehicle = v,
+                                           scenarios = scenarios, variables = vars, bounds = true, start = true,
+                                           method = method, options = opts },
+    table = "history.csv", layout = history_layout(vars, constraints),
+    streams = { { name = "lfopc.grf", keep = grf_keep } },
+  }
+  local cache, rows = {}, ck.lines
+  for _, row in ipairs(ck.rows) do cache[hexs(row.x)] = { f = row.f, g = row.g } end
+  ck:probe(function(x) return M.evaluate(ctx, { x })[1] end)
+
+  local var_desc, scen_desc = {}, {}
   for k, var in ipairs(vars) do
     var_desc[k] = { name = var.name, min = var.min, max = var.max, start = var.start, paths = var.paths }
   end
-  local scen_desc = {}
   for k, s in ipairs(scenarios) do
-    scen_desc[k] = { name = s.name, route = s.route_name, route_hash = route_hashes[k], speed = s.speed,
-                     weight = s.weight, options = s.options }
+    scen_desc[k] = { name = s.name, route = s.route_name, route_hash = checkpoint.route_hash(s.route),
+                     speed = s.speed, weight = s.weight, options = s.options }
   end
-  local identity = fnv1a(serialize { vehicle = hash_vehicle(v), variables = var_desc, scenarios = scen_desc,
-                                     method = method, options = opts, criteria = study.criteria and serialize(study.criteria) })
-
-  mkdir_p(dir)
-  local history_path = dir .. "/history.csv"
-  local cache, rows = {}, {}
-  -- resume = true continues from a checkpoint when there is one (and starts
-  -- afresh when there is none); a checkpoint of another study is refused
-  local resume = study.resume and lfs.attributes(dir .. "/manifest.lua") ~= nil
-  if resume then
-    -- the manifest is data: loaded as text in an empty environment
-    local chunk, load_err = loadfile(dir .. "/manifest.lua", "t", {})
-    local ok, manifest = false, load_err
-    if chunk then ok, manifest = pcall(chunk) end
-    if not ok or type(manifest) ~= "table" then
-      fail("resume: the checkpoint manifest in '%s' is unreadable (%s)", dir, tostring(manifest))
-    end
-    if manifest.identity ~= identity then
-      fail("resume: the checkpoint in '%s' was made by a different study (vehicle, variables, scenarios " ..
-           "or options differ): delete it or use another output directory", dir)
-    end
-    local f = io.open(history_path)
-    if not f then fail("resume: no history.csv in '%s'", dir) end
-    f:read "l" -- header
-    local line_no = 1
-    for line in f:lines() do
-      line_no = line_no + 1
-      local key, fval, gvals = line:match "^%d+,([^,]*),([^,]*),([^,]*),"
-      local F = fval and tonumber(fval)
-      if not key or not F then
-        f:close()
-        fail("resume: %s line %d is damaged (%q): the checkpoint cannot be trusted", history_path, line_no, line:sub(1, 60))
-      end
-      local g = {}
-      for w in gvals:gmatch "%S+" do g[#g + 1] = tonumber(w) end
-      cache[key] = { f = F, g = g }
-      rows[#rows + 1] = line
-    end
-    f:close()
-  else
-    for _, name in ipairs { "history.csv", "lfopc.grf", "lfopc.out", "manifest.lua" } do os.remove(dir .. "/" .. name) end
-  end
-
   local started = os.time()
   local manifest = {
     vehsim = V().version, script = arg and arg[0] or "(interactive)", arguments = arg and { table.unpack(arg) } or {},
-    identity = identity, vehicle = { name = v.name, hash = hash_vehicle(v) }, variables = var_desc,
+    vehicle = { name = v.name, hash = checkpoint.vehicle_hash(v) }, variables = var_desc,
     scenarios = scen_desc, method = method, options = opts, workers = V().workers(), status = "running",
-    started = os.date("!%Y-%m-%dT%H:%M:%SZ", started),
+    started = os.date("!%Y-%m-%dT%H:%M:%SZ", started), resumed = ck.resumed and #ck.rows or nil,
+    probe = ck.probe_seconds and { x = ck.rows[1].x, seconds = ck.probe_seconds } or nil,
   }
-  local function write_manifest()
-    files.write(dir .. "/manifest.lua", function(f)
-      f:write("-- vehsim optimisation manifest: what produced the files in this directory\n")
-      f:write("return ", serialize(manifest), "\n")
-    end)
-  end
+  local function write_manifest() ck:write_manifest(manifest) end
   write_manifest()
-
-  local history = io.open(history_path, resume and "a" or "w")
-  if not resume then
-    local head = { "evaluation", "x_exact", "F", "g_exact" }
-    for _, var in ipairs(vars) do head[#head + 1] = var.name end
-    head[#head + 1] = "objective"
-    for _, c in ipairs(constraints) do head[#head + 1] = c.name end
-    history:write(table.concat(head, ","), "\n")
-    history:flush()
-  end
-  local grf = io.open(dir .. "/lfopc.grf", resume and "a" or "w")
+  ck:start()
 
   -- evaluate points: simulations for the new ones in one parallel batch
   local simulations, evaluations, cached_hits = 0, #rows, 0
   local t0 = V().wall_clock()
-  local ctx = { vehicle = v, vars = vars, scenarios = scenarios, objective = objective,
-                constraints = constraints, label = "optimise" }
 
   local function batch(points)
     local out, todo, fresh = {}, {}, {}
@@ -459,23 +420,14 @@ function M.optimise(study)
       local key = hexs(x)
       cache[key] = out[i]
       evaluations = evaluations + 1
-      -- history.csv: one line per evaluation, written in one go (the checkpoint)
+      -- lfopc.grf first, then the row of history.csv (the checkpoint): a kill
+      -- between them leaves a record too many in lfopc.grf, cut on resume
+      ck:write("lfopc.grf", grf_record(F, terms, x))
       local cells = { tostring(evaluations), key, string.format("%a", F), hexs(g) }
       for k = 1, #vars do cells[#cells + 1] = string.format("%.10g", x[k]) end
       cells[#cells + 1] = string.format("%.10g", F)
       for j = 1, #g do cells[#cells + 1] = string.format("%.10g", g[j]) end
-      local line = table.concat(cells, ",")
-      rows[#rows + 1] = line
-      history:write(line, "\n")
-      history:flush()
-      -- lfopc.grf (thesis §4.1.6): F; the number of F(i); "weight value" pairs; n; X
-      terms = terms or { { weight = 1, value = F } }
-      local rec = { string.format("%.7E", F), tostring(#terms) }
-      for _, term in ipairs(terms) do rec[#rec + 1] = string.format("%.7E %.7E", term.weight, term.value) end
-      rec[#rec + 1] = tostring(#x)
-      for k = 1, #x do rec[#rec + 1] = string.format("%.7E", x[k]) end
-      grf:write(table.concat(rec, "\n"), "\n")
-      grf:flush()
+      ck:append(table.concat(cells, ","))
     end
     return out
   end
@@ -496,7 +448,7 @@ function M.optimise(study)
 
   local x0, lower, upper = {}, {}, {}
   for k, var in ipairs(vars) do x0[k], lower[k], upper[k] = var.start, var.min, var.max end
-  local core_opts = { fd_step = dx, floor = 2 * dx }
+  local core_opts, steps = { fd_step = dx, floor = 2 * dx }, {}
   -- NLopt's own tolerances are never met on ΔX = 0.05 differences of simulated
   -- VDVs (SLSQP ran past 21 000 simulations on the demo study): a cap unless
   -- the study sets one
@@ -505,23 +457,29 @@ function M.optimise(study)
   core_opts.fd_step = dx
   local ok, result = pcall(core.optim.minimize, {
     batch = batch, constraints = { inequality = #constraints }, x0 = x0, lower = lower, upper = upper,
-    method = method, options = core_opts, progress = report,
+    method = method, options = core_opts, progress = steps_into(steps, report),
   })
-  history:close()
-  grf:close()
   if not ok then
     local message = tostring(result)
     manifest.status = message:find("interrupted", 1, true) and "interrupted" or "failed"
     manifest.error = message
     manifest.finished = os.date("!%Y-%m-%dT%H:%M:%SZ")
     manifest.simulations = simulations
-    write_manifest()
+    -- what is known so far (best effort: a full disk must not hide the first failure)
+    pcall(ck.close_files, ck)
+    pcall(files.write, dir .. "/lfopc.out", function(f)
+      assert(f:write(minimize.lfopc_out { history = steps, inequality = {} }))
+      assert(f:write(string.format("STOPPED (%s) AFTER %d EVALUATIONS: THE RUN IS INCOMPLETE\n",
+                                   manifest.status, evaluations)))
+    end)
+    pcall(write_manifest)
     if manifest.status == "interrupted" then
       error(string.format("optimise: interrupted after %d evaluations; they are kept in %s — run again " ..
-                          "with resume = true to continue", evaluations, history_path), 0)
+                          "with resume = true to continue", evaluations, ck.table_path), 0)
     end
     error(message, 0)
   end
+  ck:close_files() -- checked: the checkpoint is whole on disk
   result = setmetatable(result, minimize.Result)
 
   -- results and files
@@ -690,51 +648,29 @@ function M.sweep(spec)
   if type(spec.output) ~= "string" then fail("sweep: output must be a directory path") end
   if spec.workers then V().workers(spec.workers) end
   local dir = spec.output
-  mkdir_p(dir)
   local ctx = { vehicle = v, vars = vars, scenarios = scenarios, objective = objective, label = "sweep" }
 
-  local csv_path = dir .. "/sweep.csv"
-  -- the checkpoint's identity (sweep.id beside sweep.csv): what decides the numbers
-  -- at a point X, so a sweep.csv of another vehicle, other parameters or scenarios
-  -- is refused, not resumed (a refined grid of the same sweep may reuse it)
-  local scen_ids, var_ids = {}, {}
-  for k, s in ipairs(scenarios) do
-    scen_ids[k] = { name = s.name, route = hash_route(s.route), weight = s.weight, options = s.options }
-  end
-  for k, var in ipairs(vars) do var_ids[k] = var.paths end
-  local identity = fnv1a(serialize { vehicle = hash_vehicle(v), variables = var_ids, scenarios = scen_ids,
-                                     criteria = spec.criteria and serialize(spec.criteria) })
-  local id_path = dir .. "/sweep.id"
+  -- sweep.csv is the checkpoint: the identity covers what decides the numbers
+  -- at a point X, not the grid, so a refined grid of the same sweep reuses it
+  local head = { "x_exact", "F_exact" }
+  for _, var in ipairs(vars) do head[#head + 1] = var.name end
+  head[#head + 1] = "F"
+  head[#head + 1] = "check"
+  local ck <close> = checkpoint.open {
+    label = "sweep", dir = dir, resume = spec.resume,
+    identity = checkpoint.study_identity { objective = spec.criteria or spec.objective, vehicle = v,
+                                           scenarios = scenarios, variables = vars },
+    table = "sweep.csv", layout = { header = table.concat(head, ","), x_cell = 1, n_x = #vars, f_cell = 2 },
+  }
+  local csv_path = ck.table_path
   local done = {}
-  if spec.resume then
-    local f = io.open(csv_path)
-    if f then
-      f:read "l"
-      for line in f:lines() do
-        local key, value = line:match "^([^,]*),([^,]*),"
-        if key and tonumber(value) then done[key] = tonumber(value) end
-      end
-      f:close()
-    end
-    if next(done) then
-      local idf = io.open(id_path)
-      local saved = idf and idf:read "l"
-      if idf then idf:close() end
-      if saved ~= identity then
-        fail("sweep: resume: the checkpoint %s was made by a different sweep (vehicle, parameters or " ..
-             "scenarios differ%s): delete it or use another output directory", csv_path,
-             saved and "" or "; its sweep.id is missing")
-      end
-    end
-  end
-  files.write(id_path, function(f) f:write(identity, "\n") end)
-  local csv = io.open(csv_path, spec.resume and next(done) and "a" or "w")
-  if not (spec.resume and next(done)) then
-    local head = { "x_exact", "F_exact" }
-    for _, var in ipairs(vars) do head[#head + 1] = var.name end
-    head[#head + 1] = "F"
-    csv:write(table.concat(head, ","), "\n")
-  end
+  for _, row in ipairs(ck.rows) do done[hexs(row.x)] = row.f end
+  ck:probe(function(x) return M.evaluate(ctx, { x })[1] end)
+  local manifest = { vehsim = V().version, script = arg and arg[0] or "(interactive)", axes = axes,
+                     status = "running", started = os.date("!%Y-%m-%dT%H:%M:%SZ"),
+                     resumed = ck.resumed and #ck.rows or nil }
+  ck:write_manifest(manifest)
+  ck:start()
   local ny = #vars == 2 and #axes[2] or 1
   local function point(i, j) return #vars == 2 and { axes[1][i], axes[2][j] } or { axes[1][i] } end
   local ones = {}
@@ -759,8 +695,7 @@ function M.sweep(spec)
         local cells = { hexs(x), string.format("%a", F) }
         for k = 1, #x do cells[#cells + 1] = string.format("%.10g", x[k]) end
         cells[#cells + 1] = string.format("%.10g", F)
-        csv:write(table.concat(cells, ","), "\n")
-        csv:flush()
+        ck:append(table.concat(cells, ","))
       end
       evaluated = evaluated + #todo
     end
@@ -770,7 +705,9 @@ function M.sweep(spec)
                                     evaluated, el, r > 1 and el / (r - 1) * (ny - r + 1) or 0))
     end
   end
-  csv:close()
+  ck:close_files()
+  manifest.status, manifest.finished = "finished", os.date("!%Y-%m-%dT%H:%M:%SZ")
+  ck:write_manifest(manifest)
   local baseline = done[hexs(ones)]
   local grid, improvement, best = {}, {}, { f = math.huge }
   for j = 1, ny do
@@ -839,6 +776,10 @@ function M.multistart(spec)
     end
   end
   local out, runs = base.output, {}
+  if type(out) ~= "string" or out == "" then fail("multistart: output must be a directory path") end
+  -- one multistart per directory; each start_<k> is an optimisation with its own
+  -- checkpoint, identity and lock (its start is part of its identity)
+  local lock <close> = checkpoint.lock(out, "multistart")
   for s, x0 in ipairs(starts) do
     local study = {}
     for k, val in pairs(base) do study[k] = val end

@@ -98,6 +98,11 @@ int vs_lua_open_optim(lua_State *L);
  * core.tyre.spokes. */
 int vs_lua_open_tyre(lua_State *L);
 
+/* Study checkpoints (l_checkpoint.c): core.checkpoint.hash/seal/read; output
+ * directory locks (l_lock.c): core.lock.acquire. */
+int vs_lua_open_checkpoint(lua_State *L);
+int vs_lua_open_lock(lua_State *L);
+
 /* The C module "vehsim.core". */
 int luaopen_vehsim_core(lua_State *L);
 

@@ -346,6 +346,7 @@ end, "input", "values must increase")
 -- ---- checkpoints: corrupt or mismatched ones are refused, never resumed ---------------------
 cat = "checkpoints"
 local cp = dir .. "/checkpoint"
+os.execute("rm -rf '" .. cp .. "' '" .. dir .. "/sweep'") -- fresh outputs: a study refuses another's files
 local base = study { output = cp }
 base() -- a finished small study: its manifest.lua and history.csv are the checkpoint
 local function resume(change) change = change or {}; change.output = cp; change.resume = true; return study(change) end
@@ -357,7 +358,7 @@ row(cat, "another study's checkpoint", resume { variables = { { links = { "axle*
     "input", "was made by a different study")
 row(cat, "another vehicle", resume { vehicle = vs.vehicle(with("body.mass", 14000)) }, "input", "was made by a different study")
 write("checkpoint/manifest.lua", "return { identity = ")
-row(cat, "a truncated manifest", resume(), "input", "checkpoint manifest", "unreadable")
+row(cat, "a truncated manifest", resume(), "format", "checkpoint manifest", "unreadable")
 write("checkpoint/manifest.lua", "return 42")
 row(cat, "a manifest returning a number", resume(), "input", "unreadable")
 restore()
@@ -370,7 +371,6 @@ row(cat, "no history.csv", resume(), "input", "no history.csv")
 restore()
 -- sweeps: sweep.csv is the checkpoint, sweep.id its identity
 local sw = dir .. "/sweep"
-os.remove(sw .. "/sweep.csv")
 local function sweep(vehicle, resume_it, links)
   return vs.sweep{ vehicle = vehicle, output = sw, resume = resume_it, progress = false,
                    objective = function(runs) return runs[1]:rms "cg.az" end,
@@ -380,12 +380,12 @@ end
 local first = sweep(v, false)
 good(cat, "a sweep resumes its own checkpoint", function() assert(sweep(v, true).simulations == 0) end)
 row(cat, "a sweep checkpoint of another vehicle", function() sweep(vs.vehicle(with("body.mass", 14000)), true) end,
-    "input", "sweep.csv was made by a different sweep")
+    "input", "was made by a different study", "the vehicle's parameters")
 row(cat, "a sweep checkpoint of other parameters", function() sweep(v, true, { 25 }) end,
-    "input", "was made by a different sweep")
-os.remove(sw .. "/sweep.id")
-row(cat, "a sweep checkpoint without its identity", function() sweep(v, true) end, "input", "sweep.id is missing")
-good(cat, "a fresh sweep over it starts afresh", function() assert(sweep(v, false).f[1] == first.f[1]) end)
+    "input", "was made by a different study", "the variables")
+os.remove(sw .. "/manifest.lua")
+row(cat, "a sweep checkpoint without its manifest", function() sweep(v, true) end, "input", "but no manifest.lua")
+good(cat, "a restarted sweep over it starts afresh", function() assert(sweep(v, "restart").f[1] == first.f[1]) end)
 
 -- ---- summary ----------------------------------------------------------------------------
 print("hostile-input table (Lua):")

@@ -7,7 +7,7 @@ local T = require "testlib"
 local v = vs.vehicle.load(T.source_dir .. "/vehicles/demo4x4.lua")
 local bump = vs.route.half_round{ lead_in = 2, radius = 0.1, run_out = 5 }
 local dir = T.outdir("sweep")
-os.remove(dir .. "/grid/sweep.csv")
+os.execute("rm -rf '" .. dir .. "'/grid '" .. dir .. "'/line '" .. dir .. "'/multi '" .. dir .. "'/lhs") -- fresh outputs
 local objective = function(runs) return runs[1]:vdv4h "cg" end
 local scen = { { route = bump, speed = 20, options = { t_end = 3 } } }
 
@@ -36,8 +36,8 @@ local png = io.open(r.files.map, "rb"):read(8)
 T.eq(png, "\137PNG\r\n\26\n", "the map is a PNG")
 local again = vs.sweep{ vehicle = v, scenarios = scen, objective = objective, output = dir .. "/grid", resume = true,
   progress = false,
-  variables = { { links = { "axle*.damper.c1", "axle*.damper.c2", "axle*.damper.c3" }, values = { 0.5, 1, 2 } },
-                { links = { "axle*.damper.c4", "axle*.damper.c5", "axle*.damper.c6" }, from = 0.5, to = 1.5, count = 3 } } }
+  variables = { { links = { "axle*.damper.c1", "axle*.damper.c2", "axle*.damper.c3" }, values = { 0.5, 1, 2 }, name = "compression" },
+                { links = { "axle*.damper.c4", "axle*.damper.c5", "axle*.damper.c6" }, from = 0.5, to = 1.5, count = 3, name = "rebound" } } }
 T.eq(again.simulations, 0, "resume: nothing simulated twice")
 T.eq(again.f[3][3], r.f[3][3], "resume: the same numbers")
 
