@@ -67,6 +67,7 @@ static void print_usage(FILE *out)
 
 static lua_State *running_state = NULL; /* non-NULL while a chunk runs */
 static volatile sig_atomic_t at_prompt = 0;
+static volatile sig_atomic_t got_sigint = 0; /* a failed run then exits 128 + SIGINT, as shells expect */
 
 static void interrupt_hook(lua_State *L, lua_Debug *ar)
 {
@@ -79,6 +80,7 @@ static void on_sigint(int sig)
 {
     (void)sig;
     if (running_state) {
+        got_sigint = 1;
         /* lua_sethook is the one Lua call that is safe from a signal handler */
         lua_sethook(running_state, interrupt_hook,
                     LUA_MASKCALL | LUA_MASKRET | LUA_MASKLINE | LUA_MASKCOUNT, 1);
@@ -466,5 +468,5 @@ int main(int argc, char **argv)
     if (ok && (want_prompt || (!script && !ran_code)))
         run_prompt(L);
     lua_close(L);
-    return ok ? 0 : 1;
+    return ok ? 0 : got_sigint ? 128 + SIGINT : 1;
 }

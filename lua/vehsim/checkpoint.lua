@@ -335,7 +335,7 @@ end
 -- ---- the output directory ---------------------------------------------------------------------
 
 -- A study wrote here when one of these exists.
-local MARKS = { "manifest.lua", "history.csv", "sweep.csv", "sweep.id", "lfopc.grf" }
+local MARKS = { "manifest.lua", "history.csv", "sweep.csv", "sweep.id" }
 -- What resume = "restart" moves aside: the files studies write, nothing else.
 local OUTPUTS = { "^manifest%.lua$", "^history%.csv$", "^sweep%.csv$", "^sweep%.id$", "^lfopc%.grf$",
                   "^lfopc%.out$", "^optimised_vehicle%.lua$", "^convergence%.png$", "^variables%.png$",
