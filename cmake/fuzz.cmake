@@ -2,7 +2,7 @@
 # and the valgrind test label. Included from CMakeLists.txt.
 #
 #   VEHSIM_FUZZ=ON (needs clang: CC=clang cmake -S . -B build-fuzz -DVEHSIM_FUZZ=ON)
-#     builds fuzz_road_text, fuzz_crg and fuzz_vehicle (fuzz/*.c) with
+#     builds fuzz_road_text, fuzz_crg, fuzz_vehicle and fuzz_checkpoint (fuzz/*.c) with
 #     -fsanitize=fuzzer,address,undefined against the core sources compiled
 #     with the same sanitizers. Run them with `./run fuzz [seconds]`.
 #   Always (when testing): replay_<harness>, the same harness sources built as
@@ -15,7 +15,7 @@
 #     else: ctest -LE valgrind.
 
 option(VEHSIM_FUZZ "Build the libFuzzer harnesses in fuzz/ (clang only)" OFF)
-set(VEHSIM_FUZZ_HARNESSES road_text crg vehicle)
+set(VEHSIM_FUZZ_HARNESSES road_text crg vehicle checkpoint)
 
 if(VEHSIM_FUZZ)
   if(NOT CMAKE_C_COMPILER_ID MATCHES "Clang")
