@@ -31,8 +31,9 @@
 -- history.csv as it is made; that file is also the checkpoint: with resume =
 -- true the optimiser runs again from the start and every point it has
 -- already evaluated is answered from the file (bit-exact), so it reaches the
--- same result as an uninterrupted run (without a checkpoint it starts afresh). Ctrl-C or SIGTERM stops after the
--- simulations in flight. The output directory also gets lfopc.out and
+-- same result as an uninterrupted run. The output directory, its lock, the
+-- identity a checkpoint must match and its sealed rows are
+-- vehsim.checkpoint's. Ctrl-C or SIGTERM stops after the simulations in flight. The output directory also gets lfopc.out and
 -- lfopc.grf (the thesis's formats), manifest.lua, optimised_vehicle.lua,
 -- convergence plots, the characteristics and the Table 4.3 report of
 -- baseline and optimum side by side (compare_<k>.txt/.csv per scenario).
