@@ -549,6 +549,11 @@ function M.open(spec)
   return self
 end
 
+-- The hash of one identity component (e.g. "scenarios[1].route").
+function Checkpoint:component(key)
+  for _, c in ipairs(self.identity) do if c.key == key then return c.hash end end
+end
+
 -- Re-evaluate the first recorded point: it must give the same bits.
 function Checkpoint:probe(evaluate)
   local first = self.rows[1]

@@ -381,7 +381,7 @@ function M.optimise(study)
     var_desc[k] = { name = var.name, min = var.min, max = var.max, start = var.start, paths = var.paths }
   end
   for k, s in ipairs(scenarios) do
-    scen_desc[k] = { name = s.name, route = s.route_name, route_hash = checkpoint.route_hash(s.route),
+    scen_desc[k] = { name = s.name, route = s.route_name, route_hash = ck:component("scenarios[" .. k .. "].route"),
                      speed = s.speed, weight = s.weight, options = s.options }
   end
   local started = os.time()
