@@ -164,6 +164,16 @@ spit(weight_file, "1.000001")
 T.raises(function() vs.optimise(study("probe", { objective = file_objective, constraints = {}, resume = true })) end,
          "the checkpoint's first point X = {1, 1} evaluates to F = ", "the probe refuses other numbers")
 
+-- a manifest that is code: read as data, refused at once (never run)
+os.execute(string.format("rm -rf '%s/code' && cp -r '%s/base' '%s/code'", root, root, root))
+spit(root .. "/code/manifest.lua", "return (function() while true do end end)()\n")
+t0 = vs.wall_clock()
+T.raises(function() vs.optimise(study("code", { resume = true })) end, "the checkpoint manifest in '" .. root ..
+         "/code' is unreadable", "a manifest with an endless loop is refused")
+T.ok(vs.wall_clock() - t0 < 2, "at once")
+spit(root .. "/code/manifest.lua", "return { identity = { study = 'optimise' } }\n")
+T.raises(function() vs.optimise(study("code", { resume = true })) end, "is unreadable", "single quotes are not data")
+
 -- ---- sealed rows ---------------------------------------------------------------------------------
 local function tamper(dir, edit)
   os.execute(string.format("rm -rf '%s/%s' && cp -r '%s/base' '%s/%s'", root, dir, root, root, dir))
@@ -212,6 +222,41 @@ T.raises(function() vs.optimise(study("base", { resume = true })) end, "output d
          "/base' is in use by another study (process ", "a locked directory is refused, naming it")
 lock:release()
 T.ok(pcall(resume), "released: the directory resumes")
+
+-- ---- sweeps and multistarts: the same promises ---------------------------------------------------
+local function sweep(change)
+  local s = { vehicle = v, output = root .. "/sweep", progress = false,
+              scenarios = { { route = bump, speed = 20, options = { t_end = 0.6 } } },
+              objective = function(runs) return runs[1]:vdv4h "mp1" end,
+              variables = { { links = { "axle*.damper.c1" }, values = { 0.5, 1, 2 }, name = "c1" } } }
+  for k, x in pairs(change or {}) do s[k] = x end
+  return vs.sweep(s)
+end
+local grid = sweep()
+T.eq(sweep({ resume = true }).f[3], grid.f[3], "a sweep resumes its own checkpoint")
+T.raises(function() sweep { resume = true, objective = function(runs) return runs[1]:vdv4h "mp2" end } end,
+         "sweep: resume: the checkpoint in '" .. root .. "/sweep' was made by a different study: the objective",
+         "a sweep with another objective is refused")
+T.raises(function() sweep() end, "holds another study's files (manifest.lua, sweep.csv)", "a sweep without resume")
+local sweep_csv = slurp(root .. "/sweep/sweep.csv")
+spit(root .. "/sweep/sweep.csv", (sweep_csv:gsub("(\n0x1p%-1,[^,]*p[+-])(%d)", function(h, d) return h .. (d + 1) % 10 end, 1)))
+T.raises(function() sweep { resume = true } end, "sweep.csv line 3: the row's seal does not verify", "an edited sweep row (X = 0.5, after the baseline)")
+spit(root .. "/sweep/sweep.csv", sweep_csv)
+local function multi(change)
+  local s = study("multi", { starts = { { 0.5, 0.5 }, { 2, 2 } }, options = { max_steps = 1 } })
+  for k, x in pairs(change or {}) do s[k] = x end
+  return vs.multistart(s)
+end
+local ms = multi()
+T.eq(#ms.runs, 2, "a multistart ran")
+local ms2 = multi { resume = true }
+T.ok(ms2.runs[1].simulations == 0 and ms2.runs[2].f == ms.runs[2].f, "a multistart resumes every start")
+T.raises(function() multi { resume = true, objective = function(runs) return runs.bump:vdv4h "mp2" end } end,
+         "start_1' was made by a different study: the objective", "a multistart with another objective is refused")
+local mlock = assert(vs.core.lock.acquire(root .. "/multi/.lock"))
+T.raises(function() multi { resume = true } end, "multistart: output directory '" .. root .. "/multi' is in use",
+         "a busy multistart directory")
+mlock:release()
 
 -- ---- write failures ------------------------------------------------------------------------------
 -- lfopc.grf on a full disk (/dev/full: every write fails with ENOSPC)
