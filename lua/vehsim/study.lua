@@ -685,26 +685,35 @@ function M.sweep(spec)
   end
   local t0 = V().wall_clock()
   local evaluated = 0
-  for r, row in ipairs(rows) do
-    local todo = {}
-    for _, x in ipairs(row) do if not done[hexs(x)] then todo[#todo + 1] = x end end
-    if #todo > 0 then
-      local results = M.evaluate(ctx, todo)
-      for t, x in ipairs(todo) do
-        local F = results[t].f
-        done[hexs(x)] = F
-        local cells = { hexs(x), string.format("%a", F) }
-        for k = 1, #x do cells[#cells + 1] = string.format("%.10g", x[k]) end
-        cells[#cells + 1] = string.format("%.10g", F)
-        ck:append(table.concat(cells, ","))
+  local ok_loop, loop_err = pcall(function()
+    for r, row in ipairs(rows) do
+      local todo = {}
+      for _, x in ipairs(row) do if not done[hexs(x)] then todo[#todo + 1] = x end end
+      if #todo > 0 then
+        local results = M.evaluate(ctx, todo)
+        for t, x in ipairs(todo) do
+          local F = results[t].f
+          done[hexs(x)] = F
+          local cells = { hexs(x), string.format("%a", F) }
+          for k = 1, #x do cells[#cells + 1] = string.format("%.10g", x[k]) end
+          cells[#cells + 1] = string.format("%.10g", F)
+          ck:append(table.concat(cells, ","))
+        end
+        evaluated = evaluated + #todo
       end
-      evaluated = evaluated + #todo
+      if spec.progress ~= false and core.is_terminal(2) then
+        local el = V().wall_clock() - t0
+        io.stderr:write(string.format("[sweep] row %d of %d, %d points simulated, %.0f s, ETA %.0f s\n", r - 1, ny,
+                                      evaluated, el, r > 1 and el / (r - 1) * (ny - r + 1) or 0))
+      end
     end
-    if spec.progress ~= false and core.is_terminal(2) then
-      local el = V().wall_clock() - t0
-      io.stderr:write(string.format("[sweep] row %d of %d, %d points simulated, %.0f s, ETA %.0f s\n", r - 1, ny,
-                                    evaluated, el, r > 1 and el / (r - 1) * (ny - r + 1) or 0))
-    end
+  end)
+  if not ok_loop then -- interrupted or failed: the manifest says so, sweep.csv keeps the points
+    pcall(ck.close_files, ck)
+    manifest.status = tostring(loop_err):find("interrupted", 1, true) and "interrupted" or "failed"
+    manifest.error = tostring(loop_err)
+    pcall(ck.write_manifest, ck, manifest)
+    error(loop_err, 0)
   end
   ck:close_files()
   manifest.status, manifest.finished = "finished", os.date("!%Y-%m-%dT%H:%M:%SZ")

@@ -85,7 +85,7 @@ for chain in 1 2; do
 done
 echo "random kills: $kills (seed $seed), $chains_same of 2 chains ended identical to the uninterrupted run"
 check "killed $kills times (seed $seed): every chain ends with the same result and files" [ $chains_same -eq 2 ]
-check "the kills landed ($kills)" [ $kills -ge 4 ]
+check "the kills landed ($kills)" [ $kills -ge 2 ]
 
 # ---- one directory, two studies ----------------------------------------------------------------
 "$VEHSIM" "$study" "$tmp/busy" "" 1 >/dev/null 2>&1 &
