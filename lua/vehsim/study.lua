@@ -40,6 +40,7 @@
 local checkpoint = require "vehsim.checkpoint"
 local core = require "vehsim.core"
 local files = require "vehsim.files"
+local identity = require "vehsim.identity"
 local legacy = require "vehsim.legacy"
 local minimize = require "vehsim.minimize"
 
@@ -365,7 +366,7 @@ function M.optimise(study)
   -- to the same bits
   local ck <close> = checkpoint.open {
     label = "optimise", dir = dir, resume = study.resume,
-    identity = checkpoint.study_identity { objective = study.criteria or study.objective,
+    identity = identity.study { objective = study.criteria or study.objective,
                                            constraints = study.constraints or {}, vehicle = v,
                                            scenarios = scenarios, variables = vars, bounds = true, start = true,
                                            method = method, options = opts },
@@ -387,7 +388,7 @@ function M.optimise(study)
   local started = os.time()
   local manifest = {
     vehsim = V().version, script = arg and arg[0] or "(interactive)", arguments = arg and { table.unpack(arg) } or {},
-    vehicle = { name = v.name, hash = checkpoint.vehicle_hash(v) }, variables = var_desc,
+    vehicle = { name = v.name, hash = identity.vehicle_hash(v) }, variables = var_desc,
     scenarios = scen_desc, method = method, options = opts, workers = V().workers(), status = "running",
     started = os.date("!%Y-%m-%dT%H:%M:%SZ", started), resumed = ck.resumed and #ck.rows or nil,
     probe = ck.probe_seconds and { x = ck.rows[1].x, seconds = ck.probe_seconds } or nil,
@@ -659,7 +660,7 @@ function M.sweep(spec)
   head[#head + 1] = "check"
   local ck <close> = checkpoint.open {
     label = "sweep", dir = dir, resume = spec.resume,
-    identity = checkpoint.study_identity { objective = spec.criteria or spec.objective, vehicle = v,
+    identity = identity.study { objective = spec.criteria or spec.objective, vehicle = v,
                                            scenarios = scenarios, variables = vars },
     table = "sweep.csv", layout = { header = table.concat(head, ","), x_cell = 1, n_x = #vars, f_cell = 2 },
   }

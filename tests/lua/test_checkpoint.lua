@@ -1,4 +1,4 @@
--- Study checkpoints you can trust (lua/vehsim/checkpoint.lua, src/core/checkpoint.c):
+-- Study checkpoints you can trust (lua/vehsim/checkpoint.lua, identity.lua, src/core/checkpoint.c):
 -- the fingerprint of Lua values; the manifest read as data, never run; a resume
 -- refused, naming the component, when any input that decides a number changed;
 -- the probe; sealed rows (an edited digit is refused, a row cut by a kill is
@@ -9,6 +9,7 @@ package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
 local lfs = require "lfs"
 local checkpoint = require "vehsim.checkpoint"
+local identity = require "vehsim.identity"
 
 local root = T.outdir("checkpoint")
 os.execute("rm -rf '" .. root .. "'/*")
@@ -16,7 +17,7 @@ local function slurp(path) local f = assert(io.open(path, "rb")); local s = f:re
 local function spit(path, text) local f = assert(io.open(path, "wb")); f:write(text); f:close() end
 
 -- ---- fingerprints ---------------------------------------------------------------------------
-local fp = checkpoint.fingerprint
+local fp = identity.fingerprint
 T.eq(fp { a = 1, b = { 2, 3 } }, fp { b = { 2, 3 }, a = 1 }, "tables: the order of insertion does not matter")
 T.ok(fp(0.1) ~= fp(0.1 + 2 ^ -56), "numbers: one bit apart differ")
 T.ok(fp(1) ~= fp(1.0), "an integer and a float differ")
