@@ -61,6 +61,8 @@ function M.lfopc_out(r)
     if last then out[#out + 1] = "FINAL X-VALUES FOR CURRENT PHASE FOLLOW" end
     xline(s.x)
   end
+  -- a run stopped before its end (interrupted, failed) has steps but no answer
+  if not r.x then return table.concat(out, "\n") .. "\n" end
   local at
   for i = #h, 1, -1 do
     local same = #h[i].x == #r.x

@@ -181,6 +181,12 @@ void vs_optim_result_free(vs_optim_result *res);
 vs_status vs_optim_minimize(const char *method, const vs_optim_problem *p, const double *x0,
                             const vs_optim_options *o, vs_optim_result *res, vs_error *err);
 
+/* The checks vs_optim_minimize makes before it runs (method, sizes, bounds,
+ * x0, every option's range), alone: a study refuses bad options before it
+ * touches its output directory. */
+vs_status vs_optim_check(const char *method, const vs_optim_problem *p, const double *x0,
+                         const vs_optim_options *o, vs_error *err);
+
 /* The method names, NULL-terminated, and as one comma-separated string. */
 extern const char *const vs_optim_method_names[];
 const char *vs_optim_method_list(void);

@@ -586,6 +586,18 @@ static vs_status check_problem(const vs_optim_problem *p, const double *x0,
     return check_options(o, err);
 }
 
+vs_status vs_optim_check(const char *method, const vs_optim_problem *p, const double *x0,
+                         const vs_optim_options *o, vs_error *err)
+{
+    int known = 0;
+    for (int i = 0; vs_optim_method_names[i]; i++)
+        known |= strcmp(method, vs_optim_method_names[i]) == 0;
+    if (!known)
+        return vs_error_set(err, VS_ERR_INPUT, "method = \"%s\": expected one of %s", method,
+                            vs_optim_method_list());
+    return check_problem(p, x0, o, err);
+}
+
 vs_status vs_optim_minimize(const char *method, const vs_optim_problem *p, const double *x0,
                             const vs_optim_options *o, vs_optim_result *res, vs_error *err)
 {
@@ -599,13 +611,7 @@ vs_status vs_optim_minimize(const char *method, const vs_optim_problem *p, const
         return st;
     if (!method)
         method = "lfopc";
-    int known = 0;
-    for (int i = 0; vs_optim_method_names[i]; i++)
-        known |= strcmp(method, vs_optim_method_names[i]) == 0;
-    if (!known)
-        return vs_error_set(err, VS_ERR_INPUT, "method = \"%s\": expected one of %s", method,
-                            vs_optim_method_list());
-    st = check_problem(p, x0, o, err);
+    st = vs_optim_check(method, p, x0, o, err);
     if (st != VS_OK)
         return st;
     if (strcmp(method, "lfopc") == 0)

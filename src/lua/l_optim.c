@@ -326,7 +326,7 @@ static int lua_progress(void *user, const vs_optim_progress_info *info)
 
 static const char *const known_keys[] = {"f", "x0", "lower", "upper", "inequality", "equality",
                                          "gradient", "method", "options", "progress", "batch",
-                                         "constraints", NULL};
+                                         "constraints", "check", NULL};
 static const char *const known_options[] = {
     "delta", "xmu", "xmumax", "eps_x", "eps_g", "max_steps", "max_evaluations", "fd_step",
     "floor", "feasibility", "literal", "history", NULL};
@@ -583,8 +583,17 @@ static int l_minimize(lua_State *L)
         p.progress_user = &lp;
     }
 
-    vs_optim_result res;
     vs_error err = {0};
+    lua_getfield(L, 1, "check");
+    if (lua_toboolean(L, -1)) { /* check = true: the checks alone, nothing evaluated */
+        if (vs_optim_check(method, &p, x0, &o, &err) != VS_OK) {
+            vs_error_prefix(&err, "minimize: ");
+            return vs_lua_raise(L, &err);
+        }
+        lua_pushboolean(L, 1);
+        return 1;
+    }
+    vs_optim_result res;
     vs_status st = vs_optim_minimize(method, &p, x0, &o, &res, &err);
     if (lp.failed) {
         vs_optim_result_free(&res);

@@ -101,6 +101,10 @@ int vs_lua_open_tyre(lua_State *L);
 /* Output helpers (l_output.c): core.gnuplot (quoting) and core.files (atomic outputs). */
 int vs_lua_open_gnuplot(lua_State *L);
 int vs_lua_open_files(lua_State *L);
+/* Study checkpoints (l_checkpoint.c): core.checkpoint.hash/seal/read; output
+ * directory locks (l_lock.c): core.lock.acquire. */
+int vs_lua_open_checkpoint(lua_State *L);
+int vs_lua_open_lock(lua_State *L);
 
 /* The C module "vehsim.core". */
 int luaopen_vehsim_core(lua_State *L);

@@ -60,8 +60,10 @@ local s = base:stats "axle1.deflection"
 local travel = math.max(math.abs(s.max), math.abs(s.min))
 local force = base:stats "wheel1.force"
 
+local calls = 0
 local function first_g(constraints, extra)
-  local out = dir .. "/g"
+  calls = calls + 1
+  local out = dir .. "/g" .. calls -- a directory each: a study refuses another's files
   local spec = study { output = out, constraints = constraints, options = { max_evaluations = 3 } }
   for k, val in pairs(extra or {}) do spec[k] = val end
   pcall(vs.optimise, spec) -- the limit ends it before a first step: only row 1 (X = start = 1) matters

@@ -48,12 +48,19 @@ function T.raises(fn, fragment, what)
                 string.format("error %q does not contain %q", err, fragment))
 end
 
--- A scratch directory for files a test writes (created on demand).
+-- A scratch directory for files a test writes: created on demand and emptied
+-- the first time a test process asks for it (studies refuse a directory that
+-- holds another study's files, so a rerun must not see the last run's).
+local emptied = {}
 function T.outdir(name)
   local lfs = require "lfs"
   local base = os.getenv("VEHSIM_TEST_OUT") or "test-out"
   lfs.mkdir(base)
   local dir = base .. "/" .. name
+  if not emptied[dir] then
+    emptied[dir] = true
+    os.execute(string.format("rm -rf '%s'", dir:gsub("'", "'\\''")))
+  end
   lfs.mkdir(dir)
   return dir
 end
