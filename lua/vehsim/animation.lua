@@ -51,6 +51,7 @@
 --   max_frames = 1500 (refuse bigger GIFs)
 local plot = require "vehsim.plot"
 local G = require "vehsim.gnuplot"
+local util = require "vehsim.util"
 
 local M = {}
 
@@ -60,7 +61,7 @@ local SET_FIELDS = { x = true, y = true, fill = true, color = true, width = true
 -- ---- geometry ------------------------------------------------------------------------------
 
 local function gerr(where, fmt, ...)
-  error(string.format("%s: " .. fmt, where, ...), 0)
+  util.fail("%s: " .. fmt, where, ...)
 end
 
 function M.check_geometry(g, where)
@@ -108,13 +109,13 @@ function M.check_geometry(g, where)
 end
 
 function M.load_geometry(path)
-  if type(path) ~= "string" then error("vs.animation.load_geometry: path must be a string", 2) end
+  if type(path) ~= "string" then util.fail("vs.animation.load_geometry: path must be a string") end
   local chunk, err = loadfile(path, "t")
-  if not chunk then error("vs.animation.load_geometry: " .. err, 2) end
+  if not chunk then util.fail("vs.animation.load_geometry: %s", err) end
   local ok, g = pcall(chunk)
-  if not ok then error("vs.animation.load_geometry: " .. tostring(g), 2) end
+  if not ok then util.fail("vs.animation.load_geometry: %s", tostring(g)) end
   local ok2, e2 = pcall(M.check_geometry, g, path)
-  if not ok2 then error("vs.animation.load_geometry: " .. tostring(e2), 2) end
+  if not ok2 then util.fail("vs.animation.load_geometry: %s", util.message(e2)) end
   return g
 end
 
@@ -297,7 +298,7 @@ end
 
 local function is_run(x) local mt = getmetatable(x); return mt and mt.__name == "vehsim.run" end
 
-local function fail(fmt, ...) error(string.format("vs.animate: " .. fmt, ...), 3) end
+local function fail(fmt, ...) util.fail("vs.animate: " .. fmt, ...) end
 
 local function positive(opts, key, integer)
   local v = opts[key]
@@ -335,11 +336,11 @@ function M.animate(run, file, opts)
   local geometry = opts.geometry
   if type(geometry) == "string" then
     local ok, g = pcall(M.load_geometry, geometry)
-    if not ok then fail("%s", tostring(g):gsub("^vs%.animation%.load_geometry: ", "")) end
+    if not ok then fail("%s", (util.message(g):gsub("^vs%.animation%.load_geometry: ", ""))) end
     geometry = g
   elseif geometry ~= nil then
     local ok, e = pcall(M.check_geometry, geometry, "opts.geometry")
-    if not ok then fail("%s", e) end
+    if not ok then fail("%s", util.message(e)) end
   else
     geometry = default_geometry(P.vehicle, P.stations)
   end
@@ -454,7 +455,7 @@ function M.animate(run, file, opts)
     L[output_line] = "set output " .. output
     return table.concat(L, "\n") .. "\n"
   end, file)
-  if not written then fail("%s", why) end
+  if not written then fail("%s", util.message(why)) end
   return file, { frames = #ks, delay = delay, size = { W, H }, width = width, from = time[ks[1]],
                  to = time[ks[#ks]], every = every }
 end

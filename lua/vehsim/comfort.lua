@@ -48,16 +48,7 @@ for k, f in pairs(core.spectrum) do spectrum[k] = f end
 
 local methods = core.run.methods
 
--- error at the user's level (outside this module)
-local function fail(fmt, ...)
-  local level = 1
-  while true do
-    local info = debug.getinfo(level + 1, "S")
-    if not info or not info.source:match "vehsim/comfort%.lua$" then break end
-    level = level + 1
-  end
-  error(string.format(fmt, ...), level)
-end
+local fail = require("vehsim.util").fail -- at the user's line
 
 local function has_channel(run, name)
   for _, ch in ipairs(run:channels()) do

@@ -19,6 +19,7 @@
 -- Every writer of vehsim goes through here (run:csv, run:rcd, reports,
 -- vehicle:save, study manifests, every plot and animation).
 local core = require "vehsim.core"
+local fail = require("vehsim.util").fail
 
 local M = {}
 
@@ -27,7 +28,7 @@ local M = {}
 local function checked(f, path)
   local function write(self, ...)
     local ok, why = f:write(...)
-    if not ok then error(string.format("cannot write '%s': %s", path, why), 0) end
+    if not ok then fail("cannot write '%s': %s", path, why) end
     return self
   end
   return setmetatable({ write = write }, {
@@ -40,32 +41,32 @@ local function checked(f, path)
 end
 
 function M.write(path, fn)
-  if type(path) ~= "string" then error("files.write: path must be a string, got " .. type(path), 2) end
+  if type(path) ~= "string" then fail("files.write: path must be a string, got %s", type(path)) end
   local write, target, atomic = core.files.begin(path)
-  if not write then error(target, 2) end
+  if not write then fail("%s", target) end
   local function abort() if atomic then os.remove(write) end end
   local f, why = io.open(write, "wb")
   if not f then
     abort()
-    error(string.format("cannot write '%s': %s", path, why), 2)
+    fail("cannot write '%s': %s", path, why)
   end
   local ok, err = pcall(fn, checked(f, path))
   local closed, cerr = f:close()
   if not ok then abort(); error(err, 0) end  -- as raised (an interruption stays one)
   if not closed then
     abort()
-    error(string.format("cannot write '%s': %s", path, cerr), 2)
+    fail("cannot write '%s': %s", path, cerr)
   end
   if atomic then
     local moved, merr = core.files.commit(write, target)
-    if not moved then error(merr, 2) end
+    if not moved then fail("%s", merr) end
   end
   return path
 end
 
 function M.write_string(path, text)
   local ok, err = pcall(M.write, path, function(f) f:write(text) end)
-  if not ok then error(err, 2) end
+  if not ok then error(err, 0) end -- already at the user's line
   return path
 end
 

@@ -31,7 +31,7 @@ end
 local env_data_dir = os.getenv "VEHSIM_DATA_DIR"
 vs.data_dir = env_data_dir ~= "" and env_data_dir
   or module_dir and module_dir:match "^(.*)/lua$" or installed_data_dir() or "."
-if module_dir then core.set_module_dir(module_dir) end -- errors point past our own frames
+local fail = require("vehsim.util").fail -- errors name the user's line, past our own frames
 
 vs.characteristic = callable(core.characteristic)
 vs.route = callable(core.route)
@@ -44,7 +44,7 @@ function vs.route.named(name)
     local path = vs.data_dir .. "/routes/" .. name .. ".lua"
     -- route files use `vs`: this namespace, also when it is no global (stock lua5.4)
     local chunk, err = loadfile(path, "bt", setmetatable({ vs = vs }, { __index = _G }))
-    if not chunk then error(string.format("no route '%s' (%s)", name, err), 2) end
+    if not chunk then fail("no route '%s' (%s)", name, err) end
     named_routes[name] = chunk()
   end
   return named_routes[name]

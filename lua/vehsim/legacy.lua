@@ -5,6 +5,8 @@
 -- Criteria 1-4 are 4-hour VDVs (CG, CG pitch, MP1, MP2); from 5 on each
 -- quantity comes as three numbers: RMS, minimum, maximum. MP1 and MP2 are
 -- the vehicle's first and second measuring points.
+local fail = require("vehsim.util").fail
+
 local M = {}
 
 -- The 56 quantities of criteria 5-172, in Table 4.2's order. A quantity is
@@ -32,13 +34,13 @@ M.count = 4 + 3 * #quantities -- 172
 -- names (in order). Returns the channel (or VDV target) and the statistic.
 function M.criterion(n, n_axles, points)
   if math.type(n) ~= "integer" or n < 1 or n > M.count then
-    error(string.format("criterion %s: numbers run from 1 to %d", tostring(n), M.count), 3)
+    fail("criterion %s: numbers run from 1 to %d", tostring(n), M.count)
   end
   local function point(i)
     local name = points[i]
     if not name then
-      error(string.format("criterion %d refers to measuring point MP%d, but the vehicle has %d point%s",
-                          n, i, #points, #points == 1 and "" or "s"), 4)
+      fail("criterion %d refers to measuring point MP%d, but the vehicle has %d point%s",
+           n, i, #points, #points == 1 and "" or "s")
     end
     return name
   end
@@ -51,7 +53,7 @@ function M.criterion(n, n_axles, points)
   local channel
   if q.kind == "axle" then
     if q.index > n_axles then
-      error(string.format("criterion %d refers to axle %d, but the vehicle has %d axles", n, q.index, n_axles), 3)
+      fail("criterion %d refers to axle %d, but the vehicle has %d axles", n, q.index, n_axles)
     end
     channel = q.pattern:format(q.index)
   elseif q.kind == "point" then

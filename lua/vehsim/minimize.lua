@@ -16,6 +16,7 @@
 -- r.history = { { phase, step, x, f, F, grad_norm, dt, evaluations }, ... }, r.phases
 -- print(r) shows a summary; M.lfopc_out(r) the thesis's lfopc.out text.
 local core = require "vehsim.core"
+local fail = require("vehsim.util").fail
 
 local M = { methods = core.optim.methods }
 
@@ -62,7 +63,7 @@ end
 
 function M.minimize(spec)
   if type(spec) ~= "table" then
-    error(string.format("vs.minimize: expected a table { f =, x0 =, ... }, got %s", type(spec)), 2)
+    fail("vs.minimize: expected a table { f =, x0 =, ... }, got %s", type(spec))
   end
   return setmetatable(core.optim.minimize(spec), Result)
 end

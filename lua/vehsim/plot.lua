@@ -50,6 +50,7 @@
 -- * Errors in arguments and gnuplot failures are raised at the caller's line
 --   (error level 2 from the public function), prefixed with the function name.
 local G = require "vehsim.gnuplot"
+local util = require "vehsim.util"
 
 local M = {}
 
@@ -74,7 +75,7 @@ local function public(name, fn)
     local result = table.pack(pcall(fn, ...))
     if result[1] then return table.unpack(result, 2, result.n) end
     local err = result[2]
-    if getmetatable(err) == PlotError then error(name .. ": " .. err.msg, 2) end
+    if getmetatable(err) == PlotError then util.fail("%s: %s", name, err.msg) end
     error(err, 0)
   end
 end
@@ -88,7 +89,7 @@ function M.program() return G.program() end
 -- "gnuplot"). Returns the previous override, so a caller can restore it.
 function M.set_program(path)
   if path ~= nil and type(path) ~= "string" then
-    error("vs.plot.set_program: path must be a string or nil", 2)
+    util.fail("vs.plot.set_program: path must be a string or nil")
   end
   return G.set_program(path)
 end
@@ -97,7 +98,7 @@ end
 -- gnuplot or write failure is this function's error.
 local function render(build, file)
   local result, why = G.render(build, file)
-  if result == nil then fail("%s", why) end
+  if result == nil then fail("%s", util.message(why)) end
   return result
 end
 

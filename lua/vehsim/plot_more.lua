@@ -25,6 +25,7 @@
 --   several channels (a list) draw over each other; title, size and plot.xy's options.
 --   Errors when vs.spectrum is not available.
 local plot = require "vehsim.plot"
+local util = require "vehsim.util"
 require "vehsim.plot_run"
 
 local COMPONENTS = {
@@ -51,11 +52,11 @@ end
 local function component_of(run, axle, component)
   local c = COMPONENTS[component]
   if not c then
-    error("component must be spring, damper, bumpstop, tyre or tyre_damping, got " .. tostring(component), 0)
+    util.fail("component must be spring, damper, bumpstop, tyre or tyre_damping, got %s", tostring(component))
   end
   local v = run:vehicle()
   if math.type(axle) ~= "integer" or axle < 1 or axle > #v.axles then
-    error(string.format("axle must be 1..%d, got %s", #v.axles, tostring(axle)), 0)
+    util.fail("axle must be 1..%d, got %s", #v.axles, tostring(axle))
   end
   local a = v.axles[axle]
   local ch, ratio, initial = nil, 1, 0
@@ -71,13 +72,13 @@ end
 local function fmt(v) return string.format("%.4g", v) end
 
 local function operating_range(run, axle, component, file, opts)
-  if not is_run(run) then error("run must be a simulation run", 0) end
+  if not is_run(run) then util.fail("run must be a simulation run") end
   opts = opts or {}
-  if type(opts) ~= "table" then error("opts must be a table", 0) end
+  if type(opts) ~= "table" then util.fail("opts must be a table") end
   local c, ch, ratio, initial = component_of(run, axle, component)
   local name = c.channel:format(axle)
   local raw = window(run, name, opts.t0, opts.t1)
-  if #raw == 0 then error("no output instants in the window", 0) end
+  if #raw == 0 then util.fail("no output instants in the window") end
   local xs = {}
   local lo, hi = math.huge, -math.huge
   for k = 1, #raw do
@@ -134,7 +135,7 @@ local function operating_range(run, axle, component, file, opts)
     spec.series, spec.ylabel, spec.yrange = series, opts.ylabel or ylabel, opts.yrange
   else
     local bins = opts.bins or 40
-    if math.type(bins) ~= "integer" or bins < 2 then error("opts.bins must be an integer >= 2", 0) end
+    if math.type(bins) ~= "integer" or bins < 2 then util.fail("opts.bins must be an integer >= 2") end
     local counts, w = {}, (hi - lo) / bins
     for i = 1, bins do counts[i] = 0 end
     for k = 1, #xs do
@@ -164,8 +165,8 @@ local function wrap(name, fn)
   return function(...)
     local result = table.pack(pcall(fn, ...))
     if result[1] then return table.unpack(result, 2, result.n) end
-    local err = tostring(result[2]):gsub("^vs%.plot%.xy: ", "")
-    error(name .. ": " .. err, 2)
+    local err = util.message(result[2]):gsub("^vs%.plot%.xy: ", "")
+    util.fail("%s: %s", name, err)
   end
 end
 
@@ -174,25 +175,25 @@ plot.operating_range = wrap("vs.plot.operating_range", operating_range)
 -- ---- spectra ------------------------------------------------------------------------------
 
 local function spectrum(run, channels, file, opts)
-  if not is_run(run) then error("run must be a simulation run", 0) end
+  if not is_run(run) then util.fail("run must be a simulation run") end
   opts = opts or {}
   local vs = package.loaded["vehsim"]
   local vsm = package.loaded.vehsim
   local sp = vsm and vsm.spectrum
   local kind = opts.kind or "amplitude"
-  if kind ~= "amplitude" and kind ~= "psd" then error("opts.kind must be \"amplitude\" or \"psd\"", 0) end
+  if kind ~= "amplitude" and kind ~= "psd" then util.fail("opts.kind must be \"amplitude\" or \"psd\"") end
   if not (sp and sp[kind]) then
-    error(string.format("needs vs.spectrum.%s (the ride-comfort module), which is not available", kind), 0)
+    util.fail("needs vs.spectrum.%s (the ride-comfort module), which is not available", kind)
   end
   if type(channels) == "string" then channels = { channels } end
-  if type(channels) ~= "table" or #channels == 0 then error("channel must be a name or a list of names", 0) end
+  if type(channels) ~= "table" or #channels == 0 then util.fail("channel must be a name or a list of names") end
   local logx = opts.logx or opts.log
   local logy = opts.logy or opts.log
   local series, results, unit = {}, {}, nil
   local dt
   for i, name in ipairs(channels) do
     local y, t = window(run, name, opts.t0, opts.t1)
-    if #y < 4 then error(string.format("%s: too few samples in the window", name), 0) end
+    if #y < 4 then util.fail("%s: too few samples in the window", name) end
     dt = t[2] - t[1]
     local res = sp[kind](y, dt, opts.spectrum)
     results[i] = res
@@ -202,7 +203,7 @@ local function spectrum(run, channels, file, opts)
       local f, v = res.f[k], res.value[k]
       if f <= fmax and (not logx or f > 0) and (not logy or v > 0) then fx[#fx + 1], fy[#fy + 1] = f, v end
     end
-    if #fx == 0 then error(string.format("%s: nothing to plot (all values <= 0 on a log axis?)", name), 0) end
+    if #fx == 0 then util.fail("%s: nothing to plot (all values <= 0 on a log axis?)", name) end
     series[i] = { x = fx, y = fy, title = #channels > 1 and name or nil }
     local u = plot.channel_unit(name)
     if unit == nil then unit = u elseif unit ~= u then unit = "mixed units" end

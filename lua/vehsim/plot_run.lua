@@ -7,6 +7,7 @@
 --   opts: title, from, to (s), size, titles, and plot.xy's options.
 -- Axis labels carry the channel's units (m, m/s, m/s², rad..., N).
 local plot = require "vehsim.plot"
+local fail = require("vehsim.util").fail
 
 -- Units from the channel name's last part.
 local UNITS = {
@@ -30,12 +31,12 @@ local function runs_of(arg, titles)
   local function is_run(x) local mt = getmetatable(x); return mt and mt.__name == "vehsim.run" end
   if is_run(arg) then return { { run = arg, title = titles and titles[1] } } end
   local list = {}
-  for i, item in ipairs(arg) do
+  for i, item in ipairs(type(arg) == "table" and arg or {}) do
     if is_run(item) then list[i] = { run = item, title = titles and titles[i] or tostring(i) }
     elseif type(item) == "table" and is_run(item[1]) then list[i] = { run = item[1], title = item.title or tostring(i) }
-    else error(string.format("vs.plot.run: runs[%d] must be a run or {run, title = ...}", i), 3) end
+    else fail("vs.plot.run: runs[%d] must be a run or {run, title = ...}", i) end
   end
-  if #list == 0 then error("vs.plot.run: give a run or a list of runs", 3) end
+  if #list == 0 then fail("vs.plot.run: give a run or a list of runs") end
   return list
 end
 
@@ -55,7 +56,7 @@ function plot.run(runs, channels, file, opts)
   local list = runs_of(runs, opts.titles)
   if type(channels) == "string" then channels = { channels } end
   if type(channels) ~= "table" or #channels == 0 then
-    error("vs.plot.run: channels must be a name or a list of names", 2)
+    fail("vs.plot.run: channels must be a name or a list of names")
   end
   local function series_for(name)
     local series = {}

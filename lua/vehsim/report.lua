@@ -31,6 +31,8 @@ local core = require "vehsim.core"
 local files = require "vehsim.files"
 local interrupt = require "vehsim.interrupt"
 local plot = require "vehsim.plot"
+local util = require "vehsim.util"
+local fail = util.fail
 require "vehsim.plot_run" -- plot.channel_unit
 
 local M = {}
@@ -129,18 +131,18 @@ Report.__index = Report
 Report.__name = "vehsim.report"
 
 local function check_opts(opts, what)
-  if opts ~= nil and type(opts) ~= "table" then error(what .. ": opts must be a table", 3) end
+  if opts ~= nil and type(opts) ~= "table" then fail("%s: opts must be a table", what) end
   opts = opts or {}
   for _, k in ipairs { "t0", "t1" } do
-    if opts[k] ~= nil and type(opts[k]) ~= "number" then error(string.format("%s: %s must be a number (s)", what, k), 3) end
+    if opts[k] ~= nil and type(opts[k]) ~= "number" then fail("%s: %s must be a number (s)", what, k) end
   end
   if opts.channels ~= nil then
     if type(opts.channels) == "string" then opts.channels = { opts.channels } end
     if type(opts.channels) ~= "table" or #opts.channels == 0 then
-      error(what .. ": channels must be a non-empty list of channel names", 3)
+      fail("%s: channels must be a non-empty list of channel names", what)
     end
     for i, c in ipairs(opts.channels) do
-      if type(c) ~= "string" then error(string.format("%s: channels[%d] must be a channel name", what, i), 3) end
+      if type(c) ~= "string" then fail("%s: channels[%d] must be a channel name", what, i) end
     end
   end
   return opts
@@ -154,7 +156,7 @@ local function make(run, opts, level)
   local rows, index = {}, {}
   for i, name in ipairs(names) do
     local ok, s = pcall(run.stats, run, name, opts.t0, opts.t1)
-    if not ok then error("report: " .. tostring(s):gsub("^.-: ", "", 1), level) end
+    if not ok then fail("report: %s", util.message(s)) end
     rows[i] = { name = name, label = quantity(name), unit = plot.channel_unit(name),
                 rms = s.rms, min = s.min, max = s.max, mean = s.mean, n = s.n }
     index[name] = rows[i]
@@ -184,7 +186,7 @@ end
 
 function Report:row(name)
   local row = self.index[name]
-  if not row then error(string.format("report: no channel '%s' in this report", tostring(name)), 2) end
+  if not row then fail("report: no channel '%s' in this report", tostring(name)) end
   return row
 end
 
@@ -238,7 +240,7 @@ end
 
 -- basename.rms (text table), basename.csv, basename.vdv: each written atomically.
 function Report:write(basename)
-  if type(basename) ~= "string" or basename == "" then error("report:write: basename must be a path without extension", 2) end
+  if type(basename) ~= "string" or basename == "" then fail("report:write: basename must be a path without extension") end
   local written = {}
   local ok, err = interrupt.pcall(function()
     written.rms = files.write(basename .. ".rms", function(f)
@@ -260,7 +262,7 @@ function Report:write(basename)
       end)
     end
   end)
-  if not ok then error("report:write: " .. tostring(err), 2) end
+  if not ok then fail("report:write: %s", util.message(err)) end
   return written
 end
 
@@ -285,13 +287,13 @@ local function is_run(x) local mt = getmetatable(x); return mt and mt.__name == 
 
 local function as_report(x, opts, what)
   if getmetatable(x) == Report then return x end
-  if not is_run(x) then error(string.format("vs.report.compare: %s must be a run or a report", what), 4) end
+  if not is_run(x) then fail("vs.report.compare: %s must be a run or a report", what) end
   return make(x, opts, 5)
 end
 
 function M.compare(run_a, run_b, opts)
   opts = check_opts(opts, "vs.report.compare")
-  if run_b == nil then error("vs.report.compare: give two runs (baseline, other)", 2) end
+  if run_b == nil then fail("vs.report.compare: give two runs (baseline, other)") end
   local a = as_report(run_a, opts, "run_a (baseline)")
   local bopts = opts
   if not opts.channels then bopts = setmetatable({ channels = {} }, { __index = opts })
@@ -371,7 +373,7 @@ end
 
 -- basename.csv (one row per channel and statistic) and basename.txt (the printed table).
 function Compare:write(basename)
-  if type(basename) ~= "string" or basename == "" then error("compare:write: basename must be a path without extension", 2) end
+  if type(basename) ~= "string" or basename == "" then fail("compare:write: basename must be a path without extension") end
   local written = {}
   local ok, err = interrupt.pcall(function()
     written.csv = files.write(basename .. ".csv", function(f)
@@ -394,7 +396,7 @@ function Compare:write(basename)
       for _, l in ipairs(compare_lines(self)) do f:write(l, "\n") end
     end)
   end)
-  if not ok then error("compare:write: " .. tostring(err), 2) end
+  if not ok then fail("compare:write: %s", util.message(err)) end
   return written
 end
 

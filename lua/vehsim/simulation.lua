@@ -14,6 +14,7 @@
 local core = require "vehsim.core"
 local files = require "vehsim.files"
 local legacy = require "vehsim.legacy"
+local fail = require("vehsim.util").fail
 
 local M = {}
 local methods = core.run.methods
@@ -72,7 +73,7 @@ end
 function M.simulate_many(jobs)
   local plain = {}
   for i, job in ipairs(jobs) do
-    if type(job) ~= "table" then error(string.format("simulate_many: job %d must be a table", i), 2) end
+    if type(job) ~= "table" then fail("simulate_many: job %d must be a table", i) end
     plain[i] = { job.vehicle or job[1], job.route or job[2] or false, job.options or job[3] }
   end
   return core.run.simulate_many(plain)
@@ -119,7 +120,7 @@ function methods:criterion(n, t0, t1)
   local c = legacy.criterion(n, self:axles(), self:points())
   if c.stat == "vdv4h" then
     if not self.vdv4h then
-      error(string.format("criterion %d (VDV 4 h) needs the ride-comfort module, not available yet", n), 2)
+      fail("criterion %d (VDV 4 h) needs the ride-comfort module, not available yet", n)
     end
     return self:vdv4h(c.target, t0, t1)
   end
@@ -156,7 +157,7 @@ end
 -- whitespace-separated (thesis §3.13).
 function methods:rcd(path)
   local points = self:points()
-  if #points < 2 then error("rcd: the vehicle needs two measuring points (MP1, MP2)", 2) end
+  if #points < 2 then fail("rcd: the vehicle needs two measuring points (MP1, MP2)") end
   local names = { "time", "cg.az", "pitch.acc", points[1] .. ".az", points[2] .. ".az" }
   return write_columns(path, self, names, " ", nil)
 end

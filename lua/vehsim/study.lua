@@ -42,6 +42,7 @@ local interrupt = require "vehsim.interrupt"
 local legacy = require "vehsim.legacy"
 local lfs = require "lfs"
 local minimize = require "vehsim.minimize"
+local util = require "vehsim.util"
 
 -- the `vs` namespace, looked up when a study runs (it is being built while
 -- this module loads)
@@ -51,7 +52,7 @@ local M = {}
 
 -- ---- errors -----------------------------------------------------------------------
 
-local function fail(fmt, ...) error("optimise: " .. string.format(fmt, ...), 0) end
+local function fail(fmt, ...) util.fail("optimise: " .. fmt, ...) end
 
 local function check_fields(t, allowed, what)
   for k in pairs(t) do
@@ -255,8 +256,7 @@ local function vehicle_at(ctx, x)
     for j, path in ipairs(var.paths) do
       local ok, err = pcall(w.set, w, path, var.base[j] * x[k])
       if not ok then
-        error(string.format("%s: %s = %g makes %s invalid: %s", ctx.label, var.name, x[k], path,
-                            tostring(err):gsub("^.-:%d+: ", "")), 0)
+        util.fail("%s: %s = %g makes %s invalid: %s", ctx.label, var.name, x[k], path, util.message(err))
       end
     end
   end
@@ -279,23 +279,20 @@ function M.evaluate(ctx, points)
     local set_runs = {}
     for s, scenario in ipairs(scenarios) do
       if not runs[base + s] then
-        error(string.format("%s: scenario '%s' at X = %s: %s", ctx.label, scenario.name, show_x(x),
-                            errors[base + s]), 0)
+        util.fail("%s: scenario '%s' at X = %s: %s", ctx.label, scenario.name, show_x(x), errors[base + s])
       end
       set_runs[s] = runs[base + s]
       set_runs[scenario.name] = set_runs[s]
     end
     local F, terms = ctx.objective(set_runs, x)
     if type(F) ~= "number" or F ~= F then
-      error(string.format("%s: the objective returned %s at X = %s (a number is needed)", ctx.label,
-                          tostring(F), show_x(x)), 0)
+      util.fail("%s: the objective returned %s at X = %s (a number is needed)", ctx.label, tostring(F), show_x(x))
     end
     local g = {}
     for j, c in ipairs(ctx.constraints or {}) do
       g[j] = c.fn(set_runs, x)
       if type(g[j]) ~= "number" or g[j] ~= g[j] then
-        error(string.format("%s: constraint %s returned %s at X = %s", ctx.label, c.name, tostring(g[j]),
-                            show_x(x)), 0)
+        util.fail("%s: constraint %s returned %s at X = %s", ctx.label, c.name, tostring(g[j]), show_x(x))
       end
     end
     results[t] = { f = F, g = g, terms = terms }
@@ -518,8 +515,8 @@ function M.optimise(study)
     manifest.simulations = simulations
     write_manifest()
     if manifest.status == "interrupted" then
-      error(string.format("optimise: interrupted after %d evaluations; they are kept in %s — run again " ..
-                          "with resume = true to continue", evaluations, history_path), 0)
+      util.fail("optimise: interrupted after %d evaluations; they are kept in %s — run again " ..
+                "with resume = true to continue", evaluations, history_path)
     end
     error(message, 0)
   end

@@ -35,6 +35,8 @@
 --   road: give it as opts.route (nil: level road).
 local core = require "vehsim.core"
 local plot = require "vehsim.plot"
+local util = require "vehsim.util"
+local fail = util.fail
 
 local M = { default_spokes = core.tyre.default_spokes }
 
@@ -48,16 +50,16 @@ end
 
 local function check_route(route, fn, level)
   if route ~= nil and not is_route(route) then
-    error(string.format("%s: route must be a route or nil, got %s", fn, type(route)), level + 1)
+    fail("%s: route must be a route or nil, got %s", fn, type(route))
   end
 end
 
 local function check_number(v, what, fn, level, positive)
   if type(v) ~= "number" or v ~= v or v == math.huge or v == -math.huge then
-    error(string.format("%s: option '%s' must be a finite number, got %s", fn, what, tostring(v)), level + 1)
+    fail("%s: option '%s' must be a finite number, got %s", fn, what, tostring(v))
   end
   if positive and not (v > 0) then
-    error(string.format("%s: option '%s' = %s must be > 0", fn, what, tostring(v)), level + 1)
+    fail("%s: option '%s' = %s must be > 0", fn, what, tostring(v))
   end
   return v
 end
@@ -68,8 +70,7 @@ local function check_names(opts, known, fn, level)
       local list = {}
       for name in pairs(known) do list[#list + 1] = name end
       table.sort(list)
-      error(string.format("%s: unknown option '%s' (options: %s)", fn, tostring(k), table.concat(list, ", ")),
-            level + 1)
+      fail("%s: unknown option '%s' (options: %s)", fn, tostring(k), table.concat(list, ", "))
     end
   end
 end
@@ -87,12 +88,12 @@ local function sweep_height(route, opts, fn, level)
   if opts.height == "rest" then
     local d = check_number(opts.deflection, "deflection", fn, level + 1)
     if d > 0 or -d >= 2 * r then
-      error(string.format("%s: option 'deflection' = %s must be in (−2·radius, 0]", fn, tostring(d)), level + 1)
+      fail("%s: option 'deflection' = %s must be in (−2·radius, 0]", fn, tostring(d))
     end
     return start_level(route) + r + d
   end
   if opts.deflection ~= nil then
-    error(fn .. ": option 'deflection' goes with height = \"rest\"", level + 1)
+    fail("%s: option 'deflection' goes with height = \"rest\"", fn)
   end
   return start_level(route) + check_number(opts.height, "height", fn, level + 1)
 end
@@ -100,16 +101,16 @@ end
 local function sweep(route, opts, fn, level)
   fn, level = fn or "vs.tyre.sweep", (level or 1) + 1
   check_route(route, fn, level)
-  if type(opts) ~= "table" then error(fn .. ": give an options table", level) end
+  if type(opts) ~= "table" then fail("%s: give an options table", fn) end
   check_names(opts, SWEEP_OPTIONS, fn, level)
   local r = check_number(opts.radius, "radius", fn, level, true)
   local y = sweep_height(route, opts, fn, level)
   local from = check_number(opts.from or (route and route:start()), "from", fn, level)
   local to = check_number(opts.to or (route and route:finish()), "to", fn, level)
-  if not (to > from) then error(string.format("%s: 'to' = %s must be > 'from' = %s", fn, to, from), level) end
+  if not (to > from) then fail("%s: 'to' = %s must be > 'from' = %s", fn, to, from) end
   local step = check_number(opts.step or 0.001, "step", fn, level, true)
   local n = math.floor((to - from) / step + 1e-9) + 1
-  if n > 2e6 then error(string.format("%s: %d positions is too many (raise 'step')", fn, n), level) end
+  if n > 2e6 then fail("%s: %d positions is too many (raise 'step')", fn, n) end
   local k = opts.k
   if k ~= nil then check_number(k, "k", fn, level, true) end
   local scale = k or 1
@@ -129,7 +130,7 @@ local function sweep(route, opts, fn, level)
     end
   end)
   if not ok then
-    error((tostring(err):gsub("^.-tyre%.contact", fn)), level)
+    fail("%s", (tostring(err):gsub("^.-tyre%.contact", fn)))
   end
   return out
 end
@@ -151,7 +152,7 @@ function plot.tyre_sweep(route, file, opts)
   local sw = {}
   for name in pairs(SWEEP_OPTIONS) do sw[name] = opts[name] end
   if sw.height == nil and sw.deflection ~= nil then sw.height = "rest" end
-  if sw.model ~= nil then error(fn .. ": option 'model': the plot draws both models", 2) end
+  if sw.model ~= nil then fail("%s: option 'model': the plot draws both models", fn) end
   sw.model = "point"
   local p = sweep(route, sw, fn, 2)
   sw.model = "sector"
@@ -306,15 +307,15 @@ function plot.tyre_spokes_run(run, axle, times, file, opts)
   local fn = "vs.plot.tyre_spokes_run"
   opts = opts or {}
   local mt = getmetatable(run)
-  if not (mt and mt.__name == "vehsim.run") then error(fn .. ": give a run", 2) end
+  if not (mt and mt.__name == "vehsim.run") then fail("%s: give a run", fn) end
   check_names(opts, { route = true, spokes = true, title = true, size = true, output = true }, fn, 2)
   check_route(opts.route, fn, 2)
   local v = run:vehicle()
   if math.type(axle) ~= "integer" or axle < 1 or axle > #v.axles then
-    error(string.format("%s: axle must be 1..%d, got %s", fn, #v.axles, tostring(axle)), 2)
+    fail("%s: axle must be 1..%d, got %s", fn, #v.axles, tostring(axle))
   end
   if type(times) == "number" then times = { times } end
-  if type(times) ~= "table" or #times == 0 then error(fn .. ": times must be a time or a list of times (s)", 2) end
+  if type(times) ~= "table" or #times == 0 then fail("%s: times must be a time or a list of times (s)", fn) end
   local t, z = run:channel "time", run:channel("wheel" .. axle .. ".z")
   local behind = v:wheel_positions()[axle]
   local speed = run:summary().speed / 3.6
@@ -323,7 +324,7 @@ function plot.tyre_spokes_run(run, axle, times, file, opts)
   for i, at in ipairs(times) do
     check_number(at, "times[" .. i .. "]", fn, 2)
     if at < t[1] or at > t[#t] then
-      error(string.format("%s: times[%d] = %g is outside the run (%g .. %g s)", fn, i, at, t[1], t[#t]), 2)
+      fail("%s: times[%d] = %g is outside the run (%g .. %g s)", fn, i, at, t[1], t[#t])
     end
     wheels[i] = { r = ty.radius, x = speed * at - behind, y = interpolate(t, z, at) + ty.radius + ty.initial,
                   spokes = opts.spokes or M.default_spokes,

@@ -44,8 +44,9 @@ local M = {}
 
 -- ---- messages ----------------------------------------------------------------------
 
--- an error at the user's line (C.raise skips the frames of lua/vehsim)
-local function raise(message) C.raise(message) end
+-- an error at the user's line (past the frames of lua/vehsim)
+local util = require "vehsim.util"
+local function raise(message) util.fail("%s", message) end
 
 -- Errors found while walking a table: collected as values, raised once with context.
 local Fail = {}
@@ -629,7 +630,7 @@ function methods.save(v, path)
   if type(path) ~= "string" then raise("save: expected a file name, got " .. type_name(path)) end
   local text = vehicle_file(v)
   local ok, err = interrupt.pcall(files.write_string, path, text)
-  if not ok then raise(string.format("save: cannot write %s (%s)", path, tostring(err):gsub("^cannot write '.-': ", ""))) end
+  if not ok then raise(string.format("save: cannot write %s (%s)", path, util.message(err):gsub("^cannot write '.-': ", ""))) end
 end
 
 local function copy(t)

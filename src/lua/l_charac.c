@@ -10,7 +10,7 @@
 
 vs_charac *vs_lua_check_charac(lua_State *L, int index)
 {
-    return luaL_checkudata(L, index, VS_CHARAC_MT);
+    return vs_lua_check_udata(L, index, VS_CHARAC_MT);
 }
 
 vs_charac *vs_lua_push_charac(lua_State *L, const vs_charac *ch)
@@ -23,7 +23,7 @@ vs_charac *vs_lua_push_charac(lua_State *L, const vs_charac *ch)
 
 static int charac_new(lua_State *L)
 {
-    luaL_checktype(L, 1, LUA_TTABLE);
+    vs_lua_check_table(L, 1);
     const char *what = "characteristic";
     if (lua_getfield(L, 1, "name") == LUA_TSTRING)
         what = lua_tostring(L, -1); /* kept alive on the stack */
@@ -40,7 +40,7 @@ static int charac_new(lua_State *L)
 
 static int charac_linear(lua_State *L)
 {
-    double k = luaL_checknumber(L, 1), span = luaL_optnumber(L, 2, 1.0);
+    double k = vs_lua_check_number(L, 1), span = vs_lua_opt_number(L, 2, 1.0);
     vs_charac ch;
     vs_error err;
     if (vs_charac_linear(&ch, k, span, &err) != VS_OK)
@@ -77,7 +77,7 @@ static int map_number_or_table(lua_State *L, const vs_charac *ch,
         }
         return 1;
     }
-    lua_pushnumber(L, fn(ch, luaL_checknumber(L, 2)));
+    lua_pushnumber(L, fn(ch, vs_lua_check_number(L, 2)));
     return 1;
 }
 
@@ -116,7 +116,7 @@ static const double *scale_factors(lua_State *L, const char *key, double f[6])
 static int charac_scaled(lua_State *L)
 {
     const vs_charac *ch = vs_lua_check_charac(L, 1);
-    luaL_checktype(L, 2, LUA_TTABLE);
+    vs_lua_check_table(L, 2);
     double fx[6], fc[6];
     const double *px = scale_factors(L, "x", fx), *pc = scale_factors(L, "c", fc);
     vs_charac out;

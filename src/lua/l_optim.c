@@ -438,7 +438,7 @@ static void push_result(lua_State *L, const vs_optim_result *res)
 
 static int l_minimize(lua_State *L)
 {
-    luaL_checktype(L, 1, LUA_TTABLE);
+    vs_lua_check_table(L, 1);
     lua_settop(L, 1);
     vs_lua_check_keys(L, 1, "minimize", "field", known_keys);
     lua_problem lp = {.L = L};

@@ -35,7 +35,7 @@ typedef struct {
 static void read_options(lua_State *L, const char *fn, const option_spec *specs, int n,
                          double *values, const char *const *extra)
 {
-    luaL_checktype(L, 1, LUA_TTABLE);
+    vs_lua_check_table(L, 1);
     lua_pushnil(L);
     while (lua_next(L, 1)) {
         const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
@@ -199,7 +199,10 @@ static int road_iso8608(lua_State *L)
     int has_class = !lua_isnil(L, -1);
     if (has_class == (v[0] != 0.0))
         return vs_lua_error(L, "iso8608: give either class = \"A\"..\"H\" or gd = G_d(n0) in m^3");
-    if (has_class && vs_iso8608_class_gd(luaL_checkstring(L, -1), &prm.gd_n0, &err) != VS_OK)
+    if (has_class && lua_type(L, -1) != LUA_TSTRING)
+        return vs_lua_error(L, "iso8608: class must be a letter \"A\"..\"H\", got %s",
+                            luaL_typename(L, -1));
+    if (has_class && vs_iso8608_class_gd(lua_tostring(L, -1), &prm.gd_n0, &err) != VS_OK)
         return vs_lua_raise(L, &err);
     lua_pop(L, 1);
     vs_profile p;
@@ -242,11 +245,11 @@ static int road_concat(lua_State *L)
  * results equal crgEvaluv2z's; absolute = true keeps the file's elevation. */
 static int road_crg(lua_State *L)
 {
-    const char *path = luaL_checkstring(L, 1);
+    const char *path = vs_lua_check_string(L, 1);
     double v1 = 0, v2 = 0;
     int mean = 0, absolute = 0;
     if (!lua_isnoneornil(L, 2)) {
-        luaL_checktype(L, 2, LUA_TTABLE);
+        vs_lua_check_table(L, 2);
         lua_pushnil(L);
         while (lua_next(L, 2)) {
             const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";

@@ -15,7 +15,7 @@ typedef struct {
 
 vs_route *vs_lua_check_route(lua_State *L, int index)
 {
-    route_box *b = luaL_checkudata(L, index, VS_ROUTE_MT);
+    route_box *b = vs_lua_check_udata(L, index, VS_ROUTE_MT);
     if (!b->route)
         vs_lua_error(L, "route has been freed");
     return b->route;
@@ -33,8 +33,11 @@ static vs_route_duplicates check_duplicates_option(lua_State *L, int index)
     if (lua_isnoneornil(L, index))
         return VS_ROUTE_NUDGE;
     lua_getfield(L, index, "duplicates");
-    static const char *const names[] = {"nudge", "error", NULL};
-    int which = luaL_checkoption(L, -1, "nudge", names);
+    const char *name = lua_isnil(L, -1) ? "nudge" : lua_tostring(L, -1);
+    int which = name && strcmp(name, "nudge") == 0 ? 0 : name && strcmp(name, "error") == 0 ? 1 : -1;
+    if (which < 0)
+        vs_lua_error(L, "route: invalid option '%s' for duplicates (use \"nudge\" or \"error\")",
+                     name ? name : luaL_typename(L, -1));
     lua_pop(L, 1);
     return which == 0 ? VS_ROUTE_NUDGE : VS_ROUTE_REFUSE;
 }
@@ -55,7 +58,7 @@ static int push_profile_as_route(lua_State *L, vs_profile *p, vs_route_duplicate
 
 static int route_new(lua_State *L)
 {
-    luaL_checktype(L, 1, LUA_TTABLE);
+    vs_lua_check_table(L, 1);
     vs_route_duplicates dup = check_duplicates_option(L, 1);
     size_t nx, ny;
     lua_getfield(L, 1, "x");
@@ -74,7 +77,7 @@ static int route_new(lua_State *L)
 
 static int route_load(lua_State *L)
 {
-    const char *path = luaL_checkstring(L, 1);
+    const char *path = vs_lua_check_string(L, 1);
     vs_route_duplicates dup = check_duplicates_option(L, 2);
     vs_profile p;
     vs_error err;
@@ -106,7 +109,7 @@ static int route_query(lua_State *L, route_want want)
         }
         return 1;
     }
-    vs_route_eval(r, &cursor, luaL_checknumber(L, 2), &h, &s);
+    vs_route_eval(r, &cursor, vs_lua_check_number(L, 2), &h, &s);
     lua_pushnumber(L, want == WANT_HEIGHT ? h : s);
     return 1;
 }
@@ -118,7 +121,7 @@ static int route_eval(lua_State *L)
 {
     const vs_route *r = vs_lua_check_route(L, 1);
     double h, s;
-    int where = vs_route_eval(r, NULL, luaL_checknumber(L, 2), &h, &s);
+    int where = vs_route_eval(r, NULL, vs_lua_check_number(L, 2), &h, &s);
     lua_pushnumber(L, h);
     lua_pushnumber(L, s);
     lua_pushboolean(L, where == 0);
@@ -128,7 +131,7 @@ static int route_eval(lua_State *L)
 static int route_contains(lua_State *L)
 {
     const vs_route *r = vs_lua_check_route(L, 1);
-    double x = luaL_checknumber(L, 2);
+    double x = vs_lua_check_number(L, 2);
     lua_pushboolean(L, x >= vs_route_start(r) && x <= vs_route_end(r));
     return 1;
 }

@@ -27,7 +27,7 @@ typedef struct {
 
 static vs_run *check_run(lua_State *L, int index)
 {
-    run_box *b = luaL_checkudata(L, index, VS_RUN_MT);
+    run_box *b = vs_lua_check_udata(L, index, VS_RUN_MT);
     return b->run;
 }
 
@@ -86,7 +86,7 @@ static void read_sim_options(lua_State *L, int index, const vs_vehicle *v, vs_si
     vs_sim_options_default(o);
     if (lua_isnoneornil(L, index))
         return;
-    luaL_checktype(L, index, LUA_TTABLE);
+    vs_lua_check_table(L, index);
     vs_lua_check_keys(L, index, "simulate", "option", sim_options);
     o->speed = number_field(L, index, "speed", o->speed * 3.6) / 3.6;
     o->dt = number_field(L, index, "dt", o->dt);
@@ -103,8 +103,13 @@ static void read_sim_options(lua_State *L, int index, const vs_vehicle *v, vs_si
                          tyre ? tyre : luaL_typename(L, -1));
     }
     lua_pop(L, 1);
-    if (lua_getfield(L, index, "equilibrium") != LUA_TNIL)
-        o->equilibrium = check_equilibrium_option(L, luaL_checkstring(L, -1));
+    if (lua_getfield(L, index, "equilibrium") != LUA_TNIL) {
+        const char *name = lua_tostring(L, -1);
+        if (!name)
+            vs_lua_error(L, "simulate: option 'equilibrium' must be a string, got %s",
+                         luaL_typename(L, -1));
+        o->equilibrium = check_equilibrium_option(L, name);
+    }
     lua_pop(L, 1);
     if (lua_getfield(L, index, "wheel_equation") != LUA_TNIL) {
         const char *w = lua_tostring(L, -1);
@@ -253,7 +258,7 @@ static vs_pool *get_pool(lua_State *L, int workers)
 
 static int l_set_workers(lua_State *L)
 {
-    lua_Integer n = luaL_checkinteger(L, 1);
+    lua_Integer n = vs_lua_check_integer(L, 1);
     if (n < 0 || n > 1024)
         return vs_lua_error(L, "workers = %d: give 1..1024, or 0 for one per processor", (int)n);
     lua_pushinteger(L, vs_pool_workers(get_pool(L, n == 0 ? vs_pool_cpu_count() : (int)n)));
@@ -287,7 +292,7 @@ static void run_batch_job(void *ctx, int i)
  * all checked before any simulation starts. */
 static int l_simulate_many(lua_State *L)
 {
-    luaL_checktype(L, 1, LUA_TTABLE);
+    vs_lua_check_table(L, 1);
     int n = (int)luaL_len(L, 1);
     batch_job *jobs = lua_newuserdatauv(L, (size_t)(n > 0 ? n : 1) * sizeof *jobs, 0);
     lua_createtable(L, n, 0); /* keeps vehicles and routes alive meanwhile */
@@ -338,7 +343,7 @@ static int l_equilibrium(lua_State *L)
     const vs_vehicle *v = vs_lua_check_vehicle(L, 1);
     vs_equilibrium_option opt = VS_EQ_EQUAL_SPRINGS_RESET;
     if (!lua_isnoneornil(L, 2))
-        opt = check_equilibrium_option(L, luaL_checkstring(L, 2));
+        opt = check_equilibrium_option(L, vs_lua_check_string(L, 2));
     const vs_route *route = lua_isnoneornil(L, 3) ? NULL : vs_lua_check_route(L, 3);
     vs_model m;
     vs_equilibrium_result res;
@@ -352,7 +357,7 @@ static int l_equilibrium(lua_State *L)
 
 static int channel_or_error(lua_State *L, const vs_run *r, int arg)
 {
-    const char *name = luaL_checkstring(L, arg);
+    const char *name = vs_lua_check_string(L, arg);
     int k = vs_run_channel_index(r, name);
     if (k < 0)
         vs_lua_error(L, "no channel '%s' in this run (see run:channels())", name);
@@ -391,7 +396,7 @@ static int run_stats(lua_State *L)
     const double *t = vs_run_channel(r, 0);
     size_t first = 0, last = r->n_out;
     if (!lua_isnoneornil(L, 3) || !lua_isnoneornil(L, 4)) {
-        double t0 = luaL_optnumber(L, 3, -INFINITY), t1 = luaL_optnumber(L, 4, INFINITY);
+        double t0 = vs_lua_opt_number(L, 3, -INFINITY), t1 = vs_lua_opt_number(L, 4, INFINITY);
         if (!(t0 <= t1))
             return vs_lua_error(L, "stats: window [%f, %f] is empty", t0, t1);
         vs_stats_window(t, r->n_out, t0, t1, &first, &last);

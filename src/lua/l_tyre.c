@@ -91,7 +91,7 @@ static int tyre_contact(lua_State *L)
     static const char *const fn = "tyre.contact";
     static const char *const known[] = {"radius", "x", "y", "vx", "vy", "model", "spokes", NULL};
     const vs_route *route = opt_route(L, 1);
-    luaL_checktype(L, 2, LUA_TTABLE);
+    vs_lua_check_table(L, 2);
     vs_lua_check_keys(L, 2, fn, "option", known);
     centre c = read_centre(L, 2, fn);
     double vx = number_field(L, 2, "vx", 0.0, fn), vy = number_field(L, 2, "vy", 0.0, fn);
@@ -151,7 +151,7 @@ static int tyre_spokes(lua_State *L)
     static const char *const fn = "tyre.spokes";
     static const char *const known[] = {"radius", "x", "y", "spokes", NULL};
     const vs_route *route = opt_route(L, 1);
-    luaL_checktype(L, 2, LUA_TTABLE);
+    vs_lua_check_table(L, 2);
     vs_lua_check_keys(L, 2, fn, "option", known);
     centre c = read_centre(L, 2, fn);
     int n = spokes_field(L, 2, 1, PICTURE_SPOKES_MAX, fn);

@@ -22,7 +22,7 @@
 
 vs_vehicle *vs_lua_check_vehicle(lua_State *L, int index)
 {
-    return luaL_checkudata(L, index, VS_VEHICLE_MT);
+    return vs_lua_check_udata(L, index, VS_VEHICLE_MT);
 }
 
 vs_vehicle *vs_lua_push_vehicle(lua_State *L, const vs_vehicle *v)
@@ -242,7 +242,7 @@ static vs_status read_vehicle(lua_State *L, int t, vs_vehicle *v, vs_error *err)
 
 static int vehicle_new(lua_State *L)
 {
-    luaL_checktype(L, 1, LUA_TTABLE);
+    vs_lua_check_table(L, 1);
     vs_vehicle v;
     vs_error err;
     if (read_vehicle(L, 1, &v, &err) != VS_OK) {
@@ -422,7 +422,7 @@ static int vehicle_set(lua_State *L)
 static int vehicle_legacy(lua_State *L)
 {
     const vs_vehicle *v = vs_lua_check_vehicle(L, 1);
-    luaL_checkstring(L, 2);
+    vs_lua_check_string(L, 2);
     vs_param p = check_param(L, v, 2);
     int n = vs_vehicle_param_legacy_number(&p);
     if (n > 0)
@@ -460,7 +460,7 @@ static int vehicle_assign(lua_State *L)
 
 static int vehicle_raise(lua_State *L)
 {
-    return vs_lua_error(L, "%s", luaL_checkstring(L, 1));
+    return vs_lua_error(L, "%s", vs_lua_check_string(L, 1));
 }
 
 static int vehicle_weight(lua_State *L)

@@ -7,28 +7,29 @@
 
 /* A frame of vehsim's own Lua layer (lua/vehsim/NAME.lua): errors are
  * reported at the user's line that called into it, not inside it. The
- * modules' folder is registered by init.lua (core.set_module_dir); until
- * then, any "vehsim/NAME.lua" counts. */
+ * modules' folder is registered by util.lua from its own chunk name (so it
+ * holds wherever the modules were found: the source tree, the vehsim
+ * program's install, a stock Lua's package.path); until then, any
+ * "vehsim/NAME.lua" counts. Vehicle and route files are data the user
+ * wrote, never in that folder: their lines are reported. */
 #define MODULE_DIR_KEY "vehsim.module_dir"
 
 static int is_vehsim_module(lua_State *L, const char *source)
 {
     if (source[0] != '@')
         return 0;
-    const char *file;
+    const char *path = source + 1, *file;
     lua_getfield(L, LUA_REGISTRYINDEX, MODULE_DIR_KEY);
     const char *dir = lua_tostring(L, -1);
     if (dir) {
         size_t len = strlen(dir);
-        file = strncmp(source + 1, dir, len) == 0 && strncmp(source + 1 + len, "/vehsim/", 8) == 0
-                   ? source + 1 + len + 8
-                   : NULL;
+        file = strncmp(path, dir, len) == 0 ? path + len : NULL;
     } else {
-        const char *p = strstr(source, "/vehsim/");
-        file = p ? p + 8 : NULL;
+        const char *p = strstr(path, "/vehsim/");
+        file = p ? p + 8 : strncmp(path, "vehsim/", 7) == 0 ? path + 7 : NULL;
     }
     lua_pop(L, 1);
-    return file && strchr(file, '/') == NULL;
+    return file && *file && strchr(file, '/') == NULL;
 }
 
 static int set_module_dir(lua_State *L)
@@ -57,6 +58,17 @@ void vs_lua_where(lua_State *L)
     lua_pushliteral(L, "");
 }
 
+static int where(lua_State *L)
+{
+    vs_lua_where(L);
+    return 1;
+}
+
+void vs_lua_push_where(lua_State *L)
+{
+    lua_pushcfunction(L, where);
+}
+
 int vs_lua_raise(lua_State *L, const vs_error *err)
 {
     vs_lua_where(L);
@@ -74,6 +86,86 @@ int vs_lua_error(lua_State *L, const char *fmt, ...)
     va_end(ap);
     lua_concat(L, 2);
     return lua_error(L);
+}
+
+/* ---- argument checks (luaL_check* with the user's position) ---------------- */
+
+/* luaL_argerror's wording, method calls included ("calling 'x' on bad self"). */
+int vs_lua_argerror(lua_State *L, int arg, const char *extramsg)
+{
+    lua_Debug ar;
+    const char *name = "?";
+    if (lua_getstack(L, 0, &ar)) {
+        lua_getinfo(L, "n", &ar);
+        if (ar.name)
+            name = ar.name;
+        if (ar.namewhat && strcmp(ar.namewhat, "method") == 0) {
+            arg--;
+            if (arg == 0)
+                return vs_lua_error(L, "calling '%s' on bad self (%s)", name, extramsg);
+        }
+    }
+    return vs_lua_error(L, "bad argument #%d to '%s' (%s)", arg, name, extramsg);
+}
+
+static int type_error(lua_State *L, int arg, const char *tname)
+{
+    const char *got;
+    if (luaL_getmetafield(L, arg, "__name") == LUA_TSTRING)
+        got = lua_tostring(L, -1);
+    else if (lua_type(L, arg) == LUA_TLIGHTUSERDATA)
+        got = "light userdata";
+    else
+        got = luaL_typename(L, arg);
+    return vs_lua_argerror(L, arg, lua_pushfstring(L, "%s expected, got %s", tname, got));
+}
+
+void *vs_lua_check_udata(lua_State *L, int arg, const char *tname)
+{
+    void *p = luaL_testudata(L, arg, tname);
+    if (!p)
+        type_error(L, arg, tname);
+    return p;
+}
+
+void vs_lua_check_table(lua_State *L, int arg)
+{
+    if (lua_type(L, arg) != LUA_TTABLE)
+        type_error(L, arg, "table");
+}
+
+double vs_lua_check_number(lua_State *L, int arg)
+{
+    int isnum;
+    double v = lua_tonumberx(L, arg, &isnum);
+    if (!isnum)
+        type_error(L, arg, "number");
+    return v;
+}
+
+double vs_lua_opt_number(lua_State *L, int arg, double dflt)
+{
+    return lua_isnoneornil(L, arg) ? dflt : vs_lua_check_number(L, arg);
+}
+
+lua_Integer vs_lua_check_integer(lua_State *L, int arg)
+{
+    int isnum;
+    lua_Integer v = lua_tointegerx(L, arg, &isnum);
+    if (!isnum) {
+        if (lua_isnumber(L, arg))
+            vs_lua_argerror(L, arg, "number has no integer representation");
+        type_error(L, arg, "number");
+    }
+    return v;
+}
+
+const char *vs_lua_check_string(lua_State *L, int arg)
+{
+    const char *s = lua_tostring(L, arg);
+    if (!s)
+        type_error(L, arg, "string");
+    return s;
 }
 
 void vs_lua_check_keys(lua_State *L, int index, const char *fn, const char *what,

@@ -20,18 +20,37 @@
 #define VS_ROUTE_MT "vehsim.route"
 
 /* Push "file:line: " of the user's code that called into vehsim: the first
- * Lua frame outside vehsim's own Lua modules (lua/vehsim). */
+ * Lua frame outside vehsim's own Lua modules (lua/vehsim/NAME.lua), so that
+ * an error raised inside vehsim names the user's script, the prompt's chunk
+ * or the objective function the optimiser called. "" when there is none. */
 void vs_lua_where(lua_State *L);
 
-/* Push core.set_module_dir(dir): tells vs_lua_where where vehsim's own Lua
- * modules live (dir/vehsim/NAME.lua). */
+/* Push core.set_module_dir(dir): tells vs_lua_where the folder of vehsim's
+ * own Lua modules ("/usr/share/vehsim/lua/vehsim/"; util.lua registers its
+ * own folder when it loads). */
 void vs_lua_push_set_module_dir(lua_State *L);
+
+/* Push core.where(): vs_lua_where for the Lua layer (util.where). */
+void vs_lua_push_where(lua_State *L);
 
 /* Raise err as a Lua error, with the user's position in front. Never returns. */
 int vs_lua_raise(lua_State *L, const vs_error *err);
 
 /* luaL_error with the user's position (see vs_lua_where). Never returns. */
 int vs_lua_error(lua_State *L, const char *fmt, ...);
+
+/* The argument errors of lauxlib ("bad argument #2 to 'simulate' (vehsim.route
+ * expected, got string)") at the user's line: luaL_argerror names the frame
+ * that called the C function, which is a wrapper in lua/vehsim when the Lua
+ * layer passed the argument on. The bindings check arguments with these
+ * instead of luaL_check*. vs_lua_argerror never returns. */
+int vs_lua_argerror(lua_State *L, int arg, const char *extramsg);
+void *vs_lua_check_udata(lua_State *L, int arg, const char *tname);
+void vs_lua_check_table(lua_State *L, int arg);
+double vs_lua_check_number(lua_State *L, int arg);
+double vs_lua_opt_number(lua_State *L, int arg, double dflt);
+lua_Integer vs_lua_check_integer(lua_State *L, int arg);
+const char *vs_lua_check_string(lua_State *L, int arg);
 
 /* Refuse any key of the table at `index` that is not in `known` (NULL-
  * terminated), a typo must never fall back to a default: "fn: unknown
