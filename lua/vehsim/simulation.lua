@@ -1,7 +1,8 @@
 -- vehsim.simulation — vs.simulate, vs.equilibrium, and the Lua methods of runs.
 --
 -- local run = vs.simulate(vehicle, route, { speed = 30 (km/h), dt = 0.001,
---     output_dt = 0.01, t_end = 25, tyre = "point", equilibrium = "equal_springs_reset_bumpstops",
+--     output_dt = 0.01, t_end = until the last axle has crossed the route (25 s without one),
+--     tyre = "point", equilibrium = "equal_springs_reset_bumpstops",
 --     initial = { q = {...}, qd = {...} } })
 -- run:channel "cg.az", run:rms "cg.az", run:min(name, t0, t1), run:max, run:mean
 -- run:criterion(n)          the thesis's criterion n (1-172, LEGACY_NUMBERS.md)
@@ -14,7 +15,8 @@
 local core = require "vehsim.core"
 local files = require "vehsim.files"
 local legacy = require "vehsim.legacy"
-local fail = require("vehsim.util").fail
+local util = require "vehsim.util"
+local fail = util.fail
 
 local M = {}
 local methods = core.run.methods
@@ -63,8 +65,72 @@ function M.equilibrium(vehicle, option, route)
   return as_report(core.run.equilibrium(vehicle, option, route))
 end
 
+-- ---- how long a run lasts ------------------------------------------------------
+
+local defaults = core.run.defaults
+
+local function is(x, name)
+  local mt = getmetatable(x)
+  return type(mt) == "table" and mt.__name == name
+end
+
+-- The time for the LAST axle to cross the route at opts.speed (km/h), or nil
+-- (no route, or arguments the binding will refuse). At t = 0 the front wheel
+-- is at x = 0 and axle i is v:wheel_positions()[i] behind it, so the last
+-- axle reaches route:finish() after (finish + wheelbase) / speed.
+local function crossing_time(vehicle, route, opts)
+  if not (is(vehicle, "vehsim.vehicle") and is(route, "vehsim.route")) then return nil end
+  if opts ~= nil and type(opts) ~= "table" then return nil end
+  local speed = opts and opts.speed or defaults.speed
+  if type(speed) ~= "number" or not (speed > 0) then return nil end
+  local behind = vehicle:wheel_positions()
+  local t = (route:finish() + behind[#behind]) / (speed / 3.6)
+  return t > 0 and t or nil
+end
+
+-- The default t_end (vs.simulate, vs.simulate_many and vs.optimise's
+-- scenarios): the crossing time rounded up to a whole output interval, so that
+-- the last output instant has the last axle past the road's end; nil without a
+-- route (the binding's 25 s).
+function M.default_t_end(vehicle, route, opts)
+  local t = crossing_time(vehicle, route, opts)
+  local out = type(opts) == "table" and opts.output_dt or defaults.output_dt
+  if not t or type(out) ~= "number" or not (out > 0) then return t end
+  return math.ceil(t / out - 1e-9) * out
+end
+
+-- An explicit t_end that stops before the last axle has crossed the road is
+-- allowed (a look at the start of a road) but said once on stderr, with the
+-- distance covered: a VDV over part of a road is easy to mistake for the whole.
+local noted = {}
+local function note_short_run(fn, vehicle, route, opts)
+  local t_end = type(opts) == "table" and opts.t_end
+  local t = type(t_end) == "number" and crossing_time(vehicle, route, opts)
+  if not t or t_end >= t - 1e-9 then return end
+  local speed = opts.speed or defaults.speed
+  local message = string.format("%snote: %s: t_end = %g s at %g km/h covers %.1f m of the road, which ends " ..
+                                "at x = %.1f m; the last axle crosses it at t = %.2f s (leave t_end out for that)\n",
+                                util.where(), fn, t_end, speed, speed / 3.6 * t_end, route:finish(), t)
+  if noted[message] then return end
+  noted[message] = true
+  io.stderr:write(message)
+end
+
+-- opts with the default t_end filled in (a copy: the caller's table stays as it was)
+local function with_t_end(fn, vehicle, route, opts)
+  if type(opts) == "table" and opts.t_end ~= nil then
+    note_short_run(fn, vehicle, route, opts)
+    return opts
+  end
+  local t_end = M.default_t_end(vehicle, route, opts)
+  if not t_end then return opts end
+  local out = { t_end = t_end }
+  for k, v in pairs(opts or {}) do out[k] = v end
+  return out
+end
+
 function M.simulate(vehicle, route, opts)
-  return core.run.simulate(vehicle, route, opts)
+  return core.run.simulate(vehicle, route, with_t_end("vs.simulate", vehicle, route, opts))
 end
 
 -- vs.simulate_many{ {vehicle, route, opts}, ... } (or { vehicle =, route =,
@@ -74,7 +140,8 @@ function M.simulate_many(jobs)
   local plain = {}
   for i, job in ipairs(jobs) do
     if type(job) ~= "table" then fail("simulate_many: job %d must be a table", i) end
-    plain[i] = { job.vehicle or job[1], job.route or job[2] or false, job.options or job[3] }
+    local vehicle, route = job.vehicle or job[1], job.route or job[2] or false
+    plain[i] = { vehicle, route, with_t_end("vs.simulate_many", vehicle, route, job.options or job[3]) }
   end
   return core.run.simulate_many(plain)
 end

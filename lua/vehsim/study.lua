@@ -42,6 +42,7 @@ local interrupt = require "vehsim.interrupt"
 local legacy = require "vehsim.legacy"
 local lfs = require "lfs"
 local minimize = require "vehsim.minimize"
+local simulation = require "vehsim.simulation"
 local util = require "vehsim.util"
 
 -- the `vs` namespace, looked up when a study runs (it is being built while
@@ -165,8 +166,8 @@ local function parse_scenarios(spec, study)
     local opts = {}
     for key, value in pairs(s.options or {}) do opts[key] = value end
     opts.speed = s.speed
-    -- by default the run lasts while the front axle crosses the whole road
-    opts.t_end = opts.t_end or math.floor(route:finish() / (s.speed / 3.6) * 100 + 0.5) / 100
+    -- by default the run lasts until the last axle has crossed the whole road (as vs.simulate)
+    opts.t_end = opts.t_end or simulation.default_t_end(study.vehicle, route, opts)
     opts.equilibrium = opts.equilibrium or study.equilibrium
     local name = s.name or string.format("%s %g km/h", route_name or ("route " .. k), s.speed)
     if names[name] then fail("%s: name '%s' is used twice", where, name) end

@@ -6,6 +6,7 @@
  *   core.equilibrium(vehicle, option [, route]) -> report table
  *   run:channel(name) -> { ... }, run:channels() -> names, run:count()
  *   run:stats(name [, t0, t1]) -> { rms, min, max, mean, n }
+ *   core.run.defaults -> { speed = 30 (km/h), dt, output_dt, t_end } (vs_sim_options_default)
  *   run:summary() -> table, run:equilibrium() -> report table,
  *   run:vehicle() -> the vehicle as simulated (preloads after equilibrium)
  * A diverging simulation raises its error (time, DOF, last state) unless
@@ -458,6 +459,14 @@ static int run_summary(lua_State *L)
     lua_setfield(L, -2, "past_road_end");
     lua_pushboolean(L, left);
     lua_setfield(L, -2, "left_profile");
+    /* how far the run went: the front wheel starts at x = 0 (docs/roads.md) */
+    lua_pushnumber(L, r->options.speed * r->t_stopped);
+    lua_setfield(L, -2, "distance");
+    if (lua_getiuservalue(L, 1, 1) == LUA_TUSERDATA) {
+        lua_pushnumber(L, vs_route_end(vs_lua_check_route(L, -1)));
+        lua_setfield(L, -3, "road_end");
+    }
+    lua_pop(L, 1);
     return 1;
 }
 
@@ -511,6 +520,18 @@ int vs_lua_open_run(lua_State *L)
         {"set_workers", l_set_workers}, {NULL, NULL}};
     lua_newtable(L);
     luaL_setfuncs(L, functions, 0);
+    vs_sim_options o;
+    vs_sim_options_default(&o);
+    lua_createtable(L, 0, 4);
+    lua_pushnumber(L, o.speed * 3.6);
+    lua_setfield(L, -2, "speed");
+    lua_pushnumber(L, o.dt);
+    lua_setfield(L, -2, "dt");
+    lua_pushnumber(L, o.output_dt);
+    lua_setfield(L, -2, "output_dt");
+    lua_pushnumber(L, o.t_end);
+    lua_setfield(L, -2, "t_end");
+    lua_setfield(L, -2, "defaults");
     /* the method table, so that the Lua layer can add methods written in Lua */
     luaL_getmetatable(L, VS_RUN_MT);
     lua_getfield(L, -1, "__index");
