@@ -242,12 +242,17 @@ static int load_entry(lua_State *L, char **text)
     if (!line)
         return -1;
     const char *first = line[0] == '=' ? line + 1 : line; /* "=x" as in Lua 5.1 */
-    char *expr = malloc(strlen(first) + 8);
+    /* not "return LINE": that makes a call on the line a tail call, which
+     * drops the prompt's frame, and an error raised inside vehsim could then
+     * not name "stdin:1". The values pass through a vararg function instead;
+     * the newline keeps a trailing comment from swallowing the ")". */
+    static const char head[] = "return (function(...) return ... end)(", tail[] = "\n)";
+    char *expr = malloc(strlen(first) + sizeof head + sizeof tail);
     if (!expr) {
         free(line);
         return -1;
     }
-    sprintf(expr, "return %s", first);
+    sprintf(expr, "%s%s%s", head, first, tail);
     int status = luaL_loadbuffer(L, expr, strlen(expr), "=stdin");
     free(expr);
     if (status == LUA_OK) {

@@ -106,7 +106,7 @@ local noted = {}
 local function note_short_run(fn, vehicle, route, opts)
   local t_end = type(opts) == "table" and opts.t_end
   local t = type(t_end) == "number" and crossing_time(vehicle, route, opts)
-  if not t or t_end >= t - 1e-9 then return end
+  if not t or t_end < 0 or t_end >= t - 1e-9 then return end -- a negative one is refused by the core
   local speed = opts.speed or defaults.speed
   local message = string.format("%snote: %s: t_end = %g s at %g km/h covers %.1f m of the road, which ends " ..
                                 "at x = %.1f m; the last axle crosses it at t = %.2f s (leave t_end out for that)\n",
