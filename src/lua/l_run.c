@@ -32,6 +32,13 @@ static vs_run *check_run(lua_State *L, int index)
     return b->run;
 }
 
+/* t.key = v for the table on top of the stack */
+static void set_number(lua_State *L, const char *key, double v)
+{
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, key);
+}
+
 static double number_field(lua_State *L, int index, const char *key, double dflt)
 {
     double v = dflt;
@@ -406,14 +413,10 @@ static int run_stats(lua_State *L)
     }
     vs_stats s = vs_stats_of(vs_run_channel(r, k) + first, last - first);
     lua_createtable(L, 0, 5);
-    lua_pushnumber(L, s.rms);
-    lua_setfield(L, -2, "rms");
-    lua_pushnumber(L, s.min);
-    lua_setfield(L, -2, "min");
-    lua_pushnumber(L, s.max);
-    lua_setfield(L, -2, "max");
-    lua_pushnumber(L, s.mean);
-    lua_setfield(L, -2, "mean");
+    set_number(L, "rms", s.rms);
+    set_number(L, "min", s.min);
+    set_number(L, "max", s.max);
+    set_number(L, "mean", s.mean);
     lua_pushinteger(L, (lua_Integer)s.n);
     lua_setfield(L, -2, "n");
     return 1;
@@ -460,8 +463,7 @@ static int run_summary(lua_State *L)
     lua_pushboolean(L, left);
     lua_setfield(L, -2, "left_profile");
     /* how far the run went: the front wheel starts at x = 0 (docs/roads.md) */
-    lua_pushnumber(L, r->options.speed * r->t_stopped);
-    lua_setfield(L, -2, "distance");
+    set_number(L, "distance", r->options.speed * r->t_stopped);
     if (lua_getiuservalue(L, 1, 1) == LUA_TUSERDATA) {
         lua_pushnumber(L, vs_route_end(vs_lua_check_route(L, -1)));
         lua_setfield(L, -3, "road_end");
@@ -523,14 +525,10 @@ int vs_lua_open_run(lua_State *L)
     vs_sim_options o;
     vs_sim_options_default(&o);
     lua_createtable(L, 0, 4);
-    lua_pushnumber(L, o.speed * 3.6);
-    lua_setfield(L, -2, "speed");
-    lua_pushnumber(L, o.dt);
-    lua_setfield(L, -2, "dt");
-    lua_pushnumber(L, o.output_dt);
-    lua_setfield(L, -2, "output_dt");
-    lua_pushnumber(L, o.t_end);
-    lua_setfield(L, -2, "t_end");
+    set_number(L, "speed", o.speed * 3.6);
+    set_number(L, "dt", o.dt);
+    set_number(L, "output_dt", o.output_dt);
+    set_number(L, "t_end", o.t_end);
     lua_setfield(L, -2, "defaults");
     /* the method table, so that the Lua layer can add methods written in Lua */
     luaL_getmetatable(L, VS_RUN_MT);

@@ -7,13 +7,7 @@ set -u
 VEHSIM=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0 failed=0
-
-check() { # check "what" command...   (passes when the command succeeds)
-  local what=$1; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $what" >&2; fi
-}
-contains() { [[ "$1" == *"$2"* ]] || { echo "  '$1' does not contain '$2'" >&2; return 1; }; }
+. "$(dirname "$0")/checks.sh"   # check, contains
 
 out=$("$VEHSIM" --version); check "--version" contains "$out" "vehsim 0."
 out=$("$VEHSIM" --help); check "--help" contains "$out" "usage: vehsim"

@@ -9,15 +9,7 @@ VEHSIM=$1
 VEHSIM_SOURCE_DIR=${VEHSIM_SOURCE_DIR:-$(cd "$(dirname "$0")/../.." && pwd)}
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0 failed=0
-check() { # check "what" command...   (passes when the command succeeds)
-  local what=$1; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $what" >&2; fi
-}
-is() { [ "$1" = "$2" ] || { echo "  got  '$1'" >&2; echo "  want '$2'" >&2; return 1; }; }
-one_line() { [ "$(printf '%s\n' "$1" | wc -l)" -eq 1 ] || { echo "  not one line: '$1'" >&2; return 1; }; }
-contains() { [[ "$1" == *"$2"* ]] || { echo "  '$1' does not contain '$2'" >&2; return 1; }; }
-starts() { [[ "$1" == "$2"* ]] || { echo "  '$1' does not start with '$2'" >&2; return 1; }; }
+. "$(dirname "$0")/checks.sh"   # check, contains, starts, is, one_line
 no_module() { [[ "$1" != *vehsim/*.lua:* ]] || { echo "  names a vehsim module: '$1'" >&2; return 1; }; }
 
 # ---- -e chunks: "(command line):LINE:" ---------------------------------------------
