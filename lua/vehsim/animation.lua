@@ -311,6 +311,11 @@ end
 
 function M.frame_geometry(run, k, opts)
   opts = opts or {}
+  if not is_run(run) then util.fail("vs.animation.frame_geometry: run must be a simulation run") end
+  if math.type(k) ~= "integer" or k < 1 or k > run:count() then
+    util.fail("vs.animation.frame_geometry: k = %s must be an output instant 1..%d", tostring(k), run:count())
+  end
+  if type(opts) ~= "table" then util.fail("vs.animation.frame_geometry: opts must be a table") end
   local P = prepare(run, opts)
   local geometry = opts.geometry
   if type(geometry) == "string" then geometry = M.load_geometry(geometry) end

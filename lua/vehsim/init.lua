@@ -40,6 +40,7 @@ vs.route = callable(core.route)
 -- each file's header for what it is and where it comes from). Cached.
 local named_routes = {}
 function vs.route.named(name)
+  if type(name) ~= "string" then fail("vs.route.named: give a route name (routes/NAME.lua), got %s", type(name)) end
   if not named_routes[name] then
     local path = vs.data_dir .. "/routes/" .. name .. ".lua"
     -- route files use `vs`: this namespace, also when it is no global (stock lua5.4)

@@ -17,6 +17,7 @@ local UNITS = {
 }
 
 local function unit(name)
+  if type(name) ~= "string" then fail("vs.plot.channel_unit: a channel name must be a string, got %s", type(name)) end
   local object, quantity = name:match "^(.-)%.([%w_]+)$"
   if quantity == "rate" then return object == "pitch" and "rad/s" or "m/s" end
   return UNITS[quantity or name] or ""

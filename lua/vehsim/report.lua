@@ -50,6 +50,7 @@ local QUANTITY = {
 
 -- "Acceleration - CG", "Spring force - 1", ... in the words of Table 4.3.
 local function quantity(name)
+  if type(name) ~= "string" then fail("report: a channel name must be a string, got %s", type(name)) end
   local object, q = name:match "^(.-)%.([%w_]+)$"
   if not object then return name end
   if object == "pitch" then
@@ -69,6 +70,8 @@ local function quantity(name)
 end
 
 local function default_channels(run)
+  local mt = getmetatable(run)
+  if not (type(mt) == "table" and mt.__name == "vehsim.run") then fail("report: give a simulation run") end
   local points = run:points()
   local list = { "wheel1.z", "cg.az", "pitch.acc" }
   for i = 1, math.min(2, #points) do list[#list + 1] = points[i] .. ".az" end

@@ -137,6 +137,7 @@ end
 -- options = } entries): the runs in parallel on all workers, in order. A job
 -- that fails gives false in runs and its message in errors.
 function M.simulate_many(jobs)
+  if type(jobs) ~= "table" then fail("simulate_many: expected a list of jobs { {vehicle, route, opts}, ... }, got %s", type(jobs)) end
   local plain = {}
   for i, job in ipairs(jobs) do
     if type(job) ~= "table" then fail("simulate_many: job %d must be a table", i) end
@@ -213,7 +214,13 @@ local function write_columns(path, run, names, sep, header)
   return path
 end
 
+local function check_path(fn, path)
+  if type(path) ~= "string" or path == "" then fail("%s: expected a file name, got %s", fn, type(path)) end
+end
+
 function methods:csv(path, names)
+  check_path("run:csv", path)
+  if names ~= nil and type(names) ~= "table" then fail("run:csv: names must be a list of channel names") end
   local list = { table.unpack(names or self:channels()) } -- the caller's table stays as it was
   if list[1] ~= "time" then table.insert(list, 1, "time") end
   names = list
@@ -223,6 +230,7 @@ end
 -- Vehsim2d's .rcd file: time, CG vertical acc, CG pitch acc, MP1 acc, MP2 acc,
 -- whitespace-separated (thesis §3.13).
 function methods:rcd(path)
+  check_path("run:rcd", path)
   local points = self:points()
   if #points < 2 then fail("rcd: the vehicle needs two measuring points (MP1, MP2)") end
   local names = { "time", "cg.az", "pitch.acc", points[1] .. ".az", points[2] .. ".az" }

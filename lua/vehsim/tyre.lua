@@ -65,6 +65,7 @@ local function check_number(v, what, fn, level, positive)
 end
 
 local function check_names(opts, known, fn, level)
+  if type(opts) ~= "table" then fail("%s: options must be a table, got %s", fn, type(opts)) end
   for k in pairs(opts) do
     if not known[k] then
       local list = {}

@@ -60,6 +60,7 @@ at(function() vs.vehicle.load(vf) end, vf:match "[^/]+$" .. ":3: the file says n
 family = "route"
 at(function() vs.route{ x = { 0 }, y = { 0 } } end, "route: 1 point, a road needs at least 3", "constructor")
 at(function() vs.route.named "belgian" end, "no route 'belgian'", "named")
+at(function() vs.route.named(3) end, "vs.route.named: give a route name", "named, not a name")
 at(function() vs.route.load(dir .. "/no_such_road.txt") end, "no_such_road.txt", "load")
 at(function() bump:height "x" end, "bad argument #1 to 'height' (number expected, got string)", "rt:height")
 at(function() vs.route.half_round{ radius = 0.1, lead_in = 2, runout = 5 } end, "unknown option 'runout'", "generator")
@@ -77,6 +78,7 @@ at(function() vs.simulate(v, bump, { sped = 20 }) end, "simulate: unknown option
 at(function() vs.simulate(v, bump, { speed = "fast" }) end, "option 'speed' must be a number", "option type")
 at(function() vs.simulate(v, bump, { t_end = -1 }) end, "t_end = -1", "core refusal")
 at(function() vs.simulate_many{ 1 } end, "simulate_many: job 1 must be a table", "simulate_many, job")
+at(function() vs.simulate_many(3) end, "simulate_many: expected a list of jobs", "simulate_many, not a list")
 at(function() vs.simulate_many{ { v, bump, { sped = 1 } } } end, "simulate: unknown option 'sped'", "simulate_many, opts")
 at(function() vs.simulate_many{ { v, "x" } } end, "vehsim.route expected", "simulate_many, route")
 at(function() vs.equilibrium(v, "bogus") end, "equilibrium = \"bogus\"", "equilibrium")
@@ -105,6 +107,9 @@ at(function() run:max("cg.az", "a") end, "bad argument #2 to 'stats' (number exp
 at(function() run:criterion(999) end, "criterion 999: numbers run from 1 to 172", "run:criterion")
 at(function() run:csv(dir .. "/no/such/dir/x.csv") end, "cannot write", "run:csv")
 at(function() run:csv(dir .. "/x.csv", { "time", "nope" }) end, "no channel 'nope'", "run:csv channel")
+at(function() run:csv(3) end, "run:csv: expected a file name, got number", "run:csv path")
+at(function() run:csv(dir .. "/x.csv", "cg.az") end, "run:csv: names must be a list", "run:csv names")
+at(function() run:rcd {} end, "run:rcd: expected a file name, got table", "run:rcd path")
 local bare = vs.simulate(T.test_vehicle { points = {} }, bump, { speed = 20, t_end = 0.1 })
 at(function() bare:rcd(dir .. "/x.rcd") end, "rcd: the vehicle needs two measuring points", "run:rcd")
 at(function() run.summary(3) end, "bad argument #1 to 'summary' (vehsim.run expected, got number)", "not a run")
@@ -124,6 +129,7 @@ at(function() vs.spectrum.psd("x", 0.01) end, "expected a table of numbers", "vs
 family = "report"
 local rep = run:report()
 at(function() vs.report.of(run, 3) end, "report: opts must be a table", "vs.report.of opts")
+at(function() vs.report.of(3) end, "report: give a simulation run", "vs.report.of run")
 at(function() run:report { channels = { "nope" } } end, "report: no channel 'nope'", "run:report channel")
 at(function() vs.report.compare(run) end, "vs.report.compare: give two runs", "compare, one run")
 at(function() vs.report.compare(3, run) end, "run_a (baseline) must be a run or a report", "compare, not a run")
@@ -158,6 +164,8 @@ at(function() vs.tyre.contact(nil, {}) end, "option 'radius' is required", "cont
 at(function() vs.plot.tyre_sweep(bump, dir .. "/x.png", { radius = 0.5, height = 0.4, model = "point" }) end,
    "the plot draws both models", "plot.tyre_sweep")
 at(function() vs.plot.tyre_spokes_run(3) end, "vs.plot.tyre_spokes_run: give a run", "plot.tyre_spokes_run")
+at(function() vs.plot.tyre_sweep(bump, dir .. "/x.png", 0.5) end, "vs.plot.tyre_sweep: options must be a table",
+   "plot.tyre_sweep opts")
 at(function() vs.plot.tyre_spokes_run(run, 9, 0.5, dir .. "/x.png") end, "axle must be 1..2, got 9", "spokes axle")
 at(function() vs.plot.tyre_spokes_run(run, 1, 99, dir .. "/x.png") end, "times[1] = 99 is outside the run", "spokes time")
 
@@ -171,6 +179,7 @@ at(function() vs.animate(run, dir .. "/x.gif", { geometry = dir .. "/none.geo.lu
 at(function() vs.animate(run, dir .. "/x.gif", { geometry = { 1 } }) end, "opts.geometry", "geometry table")
 at(function() vs.animation.load_geometry(3) end, "vs.animation.load_geometry: path must be a string", "load_geometry")
 at(function() vs.animation.check_geometry(3) end, "geometry: must be a list of line sets", "check_geometry")
+at(function() vs.animation.frame_geometry(run, 0) end, "frame_geometry: k = 0 must be an output instant", "frame_geometry")
 
 -- ---- optimisers ----------------------------------------------------------------------------------
 family = "optimise"
