@@ -72,7 +72,7 @@ static void interrupt_hook(lua_State *L, lua_Debug *ar)
 {
     (void)ar;
     lua_sethook(L, NULL, 0, 0);
-    luaL_error(L, "interrupted");
+    vs_lua_error(L, "interrupted"); /* at the user's line, as vehsim's own errors */
 }
 
 static void on_sigint(int sig)
