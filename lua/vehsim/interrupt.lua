@@ -6,8 +6,8 @@
 --                                  interruption is raised again, unchanged
 --
 -- Ctrl-C and SIGTERM stop a running chunk by raising the error "interrupted"
--- from a hook (src/main.c; luaL_error puts the position of the Lua line that
--- was running in front: "study.lua:12: interrupted"), and wrappers may add
+-- from a hook (src/main.c; the position in front is the user's line that was
+-- running, as for vehsim's other errors: "study.lua:12: interrupted"), and wrappers may add
 -- their own prefix ("report:write: ..."). Code that catches errors in order
 -- to carry on (a plot that failed must not lose an optimisation) must use
 -- interrupt.pcall, or the user's Ctrl-C is swallowed and the script goes on.
