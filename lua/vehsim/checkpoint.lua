@@ -31,6 +31,7 @@
 local core = require "vehsim.core"
 local files = require "vehsim.files"
 local lfs = require "lfs"
+local util = require "vehsim.util"
 
 local M = {}
 
@@ -183,7 +184,7 @@ local function mkdir_p(dir, label)
     lfs.mkdir(path)
   end
   if lfs.attributes(dir, "mode") ~= "directory" then
-    error(string.format("%s: output: cannot create directory '%s'", label, dir), 0)
+    util.fail("%s: output: cannot create directory '%s'", label, dir)
   end
 end
 
@@ -206,13 +207,13 @@ local function move_aside(dir, label)
   local target, k = dir .. "/previous-" .. stamp, 1
   while lfs.attributes(target) do k = k + 1; target = string.format("%s/previous-%s-%d", dir, stamp, k) end
   local ok, err = lfs.mkdir(target)
-  if not ok then error(string.format("%s: restart: cannot create '%s': %s", label, target, tostring(err)), 0) end
+  if not ok then util.fail("%s: restart: cannot create '%s': %s", label, target, tostring(err)) end
   for name in lfs.dir(dir) do
     for _, pattern in ipairs(OUTPUTS) do
       if name:find(pattern) then
         local moved, why = os.rename(dir .. "/" .. name, target .. "/" .. name)
         if not moved then
-          error(string.format("%s: restart: cannot move '%s/%s' aside: %s", label, dir, name, tostring(why)), 0)
+          util.fail("%s: restart: cannot move '%s/%s' aside: %s", label, dir, name, tostring(why))
         end
         break
       end
@@ -236,7 +237,7 @@ end
 local Checkpoint = {}
 Checkpoint.__index = Checkpoint
 
-function Checkpoint:fail(fmt, ...) error(self.label .. ": " .. string.format(fmt, ...), 0) end
+function Checkpoint:fail(fmt, ...) util.fail("%s: " .. fmt, self.label, ...) end
 
 -- A checked write: the first failure stops the study naming the file.
 local function checked(self, path, ok, why)
@@ -341,9 +342,8 @@ function M.lock(dir, label)
   mkdir_p(dir, label)
   local lock, why, pid = core.lock.acquire(dir .. "/.lock")
   if not lock then
-    error(string.format("%s: output directory '%s' is in use by another study%s (%s): wait for it to end, " ..
-                        "or use another output directory", label, dir,
-                        pid and string.format(" (process %d)", pid) or "", why), 0)
+    util.fail("%s: output directory '%s' is in use by another study%s (%s): wait for it to end, " ..
+              "or use another output directory", label, dir, pid and string.format(" (process %d)", pid) or "", why)
   end
   return lock
 end

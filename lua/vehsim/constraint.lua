@@ -21,6 +21,7 @@
 -- the run (run:max etc.); criterion = n is run:criterion(n) (abs = true: its
 -- magnitude). scenario = name or index picks one scenario; by default every
 -- scenario counts and the worst (largest g) is the constraint's value.
+local util = require "vehsim.util"
 local legacy = require "vehsim.legacy"
 
 local M = {}
@@ -119,7 +120,7 @@ local function limit_constraint(c, where, scenarios, fail)
     for _, k in ipairs(indices) do
       local ok, value = pcall(measure, runs[k])
       if not ok then
-        error(string.format("%s (%s): %s", where, what, tostring(value):gsub("^.-:%d+: ", "")), 0)
+        util.fail("%s (%s): %s", where, what, util.message(value))
       end
       worst = math.max(worst, sign * (value - limit) / scale)
     end

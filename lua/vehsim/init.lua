@@ -31,7 +31,7 @@ end
 local env_data_dir = os.getenv "VEHSIM_DATA_DIR"
 vs.data_dir = env_data_dir ~= "" and env_data_dir
   or module_dir and module_dir:match "^(.*)/lua$" or installed_data_dir() or "."
-if module_dir then core.set_module_dir(module_dir) end -- errors point past our own frames
+local fail = require("vehsim.util").fail -- errors name the user's line, past our own frames
 
 vs.characteristic = callable(core.characteristic)
 vs.route = callable(core.route)
@@ -63,6 +63,7 @@ end
 -- each file's header for what it is and where it comes from). Cached.
 local named_routes = {}
 function vs.route.named(name)
+  if type(name) ~= "string" then fail("vs.route.named: give a route name (routes/NAME.lua), got %s", type(name)) end
   if not named_routes[name] then
     local path = type(name) == "string" and vs.data_dir .. "/routes/" .. name .. ".lua"
     -- route files use `vs`: this namespace, also when it is no global (stock lua5.4)
@@ -71,9 +72,9 @@ function vs.route.named(name)
       chunk, err = loadfile(path, "bt", setmetatable({ vs = vs }, { __index = _G }))
     end
     if not chunk and not err:match "^cannot open" and path and name:match "^[%w_]+$" then
-      error(err, 2) -- a broken route file: its own file:line
+      fail("%s", err) -- a broken route file: its own file:line, after the caller's
     end
-    if not chunk then error(unknown_name("route", "routes", name, err), 2) end
+    if not chunk then fail("%s", unknown_name("route", "routes", name, err)) end
     named_routes[name] = chunk()
   end
   return named_routes[name]
@@ -89,7 +90,7 @@ function vs.vehicle.named(name)
     f, err = io.open(path)
     err = err and "cannot open " .. err
   end
-  if not f then error(unknown_name("vehicle", "vehicles", name, err), 2) end
+  if not f then fail("%s", unknown_name("vehicle", "vehicles", name, err)) end
   f:close()
   return vs.vehicle.load(path)
 end

@@ -6,6 +6,7 @@
  *   core.equilibrium(vehicle, option [, route]) -> report table
  *   run:channel(name) -> { ... }, run:channels() -> names, run:count()
  *   run:stats(name [, t0, t1]) -> { rms, min, max, mean, n }
+ *   core.run.defaults -> { speed = 30 (km/h), dt, output_dt, t_end } (vs_sim_options_default)
  *   run:summary() -> table, run:equilibrium() -> report table,
  *   run:vehicle() -> the vehicle as simulated (preloads after equilibrium)
  * A diverging simulation raises its error (time, DOF, last state) unless
@@ -27,8 +28,15 @@ typedef struct {
 
 static vs_run *check_run(lua_State *L, int index)
 {
-    run_box *b = luaL_checkudata(L, index, VS_RUN_MT);
+    run_box *b = vs_lua_check_udata(L, index, VS_RUN_MT);
     return b->run;
+}
+
+/* t.key = v for the table on top of the stack */
+static void set_number(lua_State *L, const char *key, double v)
+{
+    lua_pushnumber(L, v);
+    lua_setfield(L, -2, key);
 }
 
 static double number_field(lua_State *L, int index, const char *key, double dflt)
@@ -86,7 +94,7 @@ static void read_sim_options(lua_State *L, int index, const vs_vehicle *v, vs_si
     vs_sim_options_default(o);
     if (lua_isnoneornil(L, index))
         return;
-    luaL_checktype(L, index, LUA_TTABLE);
+    vs_lua_check_table(L, index);
     vs_lua_check_keys(L, index, "simulate", "option", sim_options);
     o->speed = number_field(L, index, "speed", o->speed * 3.6) / 3.6;
     o->dt = number_field(L, index, "dt", o->dt);
@@ -103,8 +111,13 @@ static void read_sim_options(lua_State *L, int index, const vs_vehicle *v, vs_si
                          tyre ? tyre : luaL_typename(L, -1));
     }
     lua_pop(L, 1);
-    if (lua_getfield(L, index, "equilibrium") != LUA_TNIL)
-        o->equilibrium = check_equilibrium_option(L, luaL_checkstring(L, -1));
+    if (lua_getfield(L, index, "equilibrium") != LUA_TNIL) {
+        const char *name = lua_tostring(L, -1);
+        if (!name)
+            vs_lua_error(L, "simulate: option 'equilibrium' must be a string, got %s",
+                         luaL_typename(L, -1));
+        o->equilibrium = check_equilibrium_option(L, name);
+    }
     lua_pop(L, 1);
     if (lua_getfield(L, index, "wheel_equation") != LUA_TNIL) {
         const char *w = lua_tostring(L, -1);
@@ -253,7 +266,7 @@ static vs_pool *get_pool(lua_State *L, int workers)
 
 static int l_set_workers(lua_State *L)
 {
-    lua_Integer n = luaL_checkinteger(L, 1);
+    lua_Integer n = vs_lua_check_integer(L, 1);
     if (n < 0 || n > 1024)
         return vs_lua_error(L, "workers = %d: give 1..1024, or 0 for one per processor", (int)n);
     lua_pushinteger(L, vs_pool_workers(get_pool(L, n == 0 ? vs_pool_cpu_count() : (int)n)));
@@ -287,7 +300,7 @@ static void run_batch_job(void *ctx, int i)
  * all checked before any simulation starts. */
 static int l_simulate_many(lua_State *L)
 {
-    luaL_checktype(L, 1, LUA_TTABLE);
+    vs_lua_check_table(L, 1);
     int n = (int)luaL_len(L, 1);
     batch_job *jobs = lua_newuserdatauv(L, (size_t)(n > 0 ? n : 1) * sizeof *jobs, 0);
     lua_createtable(L, n, 0); /* keeps vehicles and routes alive meanwhile */
@@ -338,7 +351,7 @@ static int l_equilibrium(lua_State *L)
     const vs_vehicle *v = vs_lua_check_vehicle(L, 1);
     vs_equilibrium_option opt = VS_EQ_EQUAL_SPRINGS_RESET;
     if (!lua_isnoneornil(L, 2))
-        opt = check_equilibrium_option(L, luaL_checkstring(L, 2));
+        opt = check_equilibrium_option(L, vs_lua_check_string(L, 2));
     const vs_route *route = lua_isnoneornil(L, 3) ? NULL : vs_lua_check_route(L, 3);
     vs_model m;
     vs_equilibrium_result res;
@@ -352,7 +365,7 @@ static int l_equilibrium(lua_State *L)
 
 static int channel_or_error(lua_State *L, const vs_run *r, int arg)
 {
-    const char *name = luaL_checkstring(L, arg);
+    const char *name = vs_lua_check_string(L, arg);
     int k = vs_run_channel_index(r, name);
     if (k < 0)
         vs_lua_error(L, "no channel '%s' in this run (see run:channels())", name);
@@ -391,7 +404,7 @@ static int run_stats(lua_State *L)
     const double *t = vs_run_channel(r, 0);
     size_t first = 0, last = r->n_out;
     if (!lua_isnoneornil(L, 3) || !lua_isnoneornil(L, 4)) {
-        double t0 = luaL_optnumber(L, 3, -INFINITY), t1 = luaL_optnumber(L, 4, INFINITY);
+        double t0 = vs_lua_opt_number(L, 3, -INFINITY), t1 = vs_lua_opt_number(L, 4, INFINITY);
         if (!(t0 <= t1))
             return vs_lua_error(L, "stats: window [%f, %f] is empty", t0, t1);
         vs_stats_window(t, r->n_out, t0, t1, &first, &last);
@@ -400,14 +413,10 @@ static int run_stats(lua_State *L)
     }
     vs_stats s = vs_stats_of(vs_run_channel(r, k) + first, last - first);
     lua_createtable(L, 0, 5);
-    lua_pushnumber(L, s.rms);
-    lua_setfield(L, -2, "rms");
-    lua_pushnumber(L, s.min);
-    lua_setfield(L, -2, "min");
-    lua_pushnumber(L, s.max);
-    lua_setfield(L, -2, "max");
-    lua_pushnumber(L, s.mean);
-    lua_setfield(L, -2, "mean");
+    set_number(L, "rms", s.rms);
+    set_number(L, "min", s.min);
+    set_number(L, "max", s.max);
+    set_number(L, "mean", s.mean);
     lua_pushinteger(L, (lua_Integer)s.n);
     lua_setfield(L, -2, "n");
     return 1;
@@ -453,6 +462,13 @@ static int run_summary(lua_State *L)
     lua_setfield(L, -2, "past_road_end");
     lua_pushboolean(L, left);
     lua_setfield(L, -2, "left_profile");
+    /* how far the run went: the front wheel starts at x = 0 (docs/roads.md) */
+    set_number(L, "distance", r->options.speed * r->t_stopped);
+    if (lua_getiuservalue(L, 1, 1) == LUA_TUSERDATA) {
+        lua_pushnumber(L, vs_route_end(vs_lua_check_route(L, -1)));
+        lua_setfield(L, -3, "road_end");
+    }
+    lua_pop(L, 1);
     return 1;
 }
 
@@ -506,6 +522,14 @@ int vs_lua_open_run(lua_State *L)
         {"set_workers", l_set_workers}, {NULL, NULL}};
     lua_newtable(L);
     luaL_setfuncs(L, functions, 0);
+    vs_sim_options o;
+    vs_sim_options_default(&o);
+    lua_createtable(L, 0, 4);
+    set_number(L, "speed", o.speed * 3.6);
+    set_number(L, "dt", o.dt);
+    set_number(L, "output_dt", o.output_dt);
+    set_number(L, "t_end", o.t_end);
+    lua_setfield(L, -2, "defaults");
     /* the method table, so that the Lua layer can add methods written in Lua */
     luaL_getmetatable(L, VS_RUN_MT);
     lua_getfield(L, -1, "__index");

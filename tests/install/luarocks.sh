@@ -25,7 +25,7 @@ check "luarocks lists the rock" contains "$(rocks list --porcelain 2>&1)" "vehsi
 
 cd "$tmp"   # neither the source nor its copy on the path
 r=$(eval "$(rocks path)"; "$VEHSIM_LUA" -e 'local vs = require "vehsim"
-  local run = vs.simulate(vs.vehicle.named "demo4x4", vs.route.named "ditch_bump", { speed = 30, t_end = 3 })
+  local run = vs.simulate(vs.vehicle.named "demo4x4", vs.route.named "ditch_bump", { speed = 30 })
   print(vs.version, vs.data_dir, run:rms "cg.az" > 0)' 2>&1)
 check "lua5.4 requires the rock and simulates ($r)" [ "$(cut -f1,3 <<<"$r")" = "0.1.0	true" ]
 check "the rock's data is in the tree" contains "$(cut -f2 <<<"$r")" "$tmp/tree/"
