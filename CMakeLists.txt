@@ -30,6 +30,7 @@ find_package(PkgConfig REQUIRED)
 pkg_check_modules(LUA REQUIRED IMPORTED_TARGET lua5.4)
 pkg_check_modules(FFTW REQUIRED IMPORTED_TARGET fftw3)
 pkg_check_modules(NLOPT REQUIRED IMPORTED_TARGET nlopt)
+pkg_check_modules(LAPACK REQUIRED IMPORTED_TARGET lapack)  # dgeev: modes (linear.c)
 find_library(LFS_LIBRARY NAMES lua5.4-filesystem liblua5.4-filesystem.so.0
              PATHS /usr/lib/${CMAKE_LIBRARY_ARCHITECTURE})
 if(NOT LFS_LIBRARY)
@@ -46,7 +47,7 @@ file(GLOB VEHSIM_CORE_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*
 add_library(vehsim_core STATIC ${VEHSIM_CORE_SOURCES})
 target_include_directories(vehsim_core PUBLIC ${PROJECT_SOURCE_DIR}/src/core)
 find_package(Threads REQUIRED)
-target_link_libraries(vehsim_core PUBLIC PkgConfig::FFTW PkgConfig::NLOPT Threads::Threads m)
+target_link_libraries(vehsim_core PUBLIC PkgConfig::FFTW PkgConfig::NLOPT PkgConfig::LAPACK Threads::Threads m)
 set_target_properties(vehsim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 
 # ---- Lua bindings + executable ----------------------------------------------

@@ -64,7 +64,7 @@ vehsim_relative(VEHSIM_LMOD_FROM_LIBDIR "${CMAKE_INSTALL_LIBDIR}" "${VEHSIM_INST
 add_library(vehsim_shared SHARED $<TARGET_OBJECTS:vehsim_core>)
 add_library(vehsim_static STATIC $<TARGET_OBJECTS:vehsim_core>)
 foreach(t vehsim_shared vehsim_static)
-  target_link_libraries(${t} PUBLIC PkgConfig::FFTW PkgConfig::NLOPT Threads::Threads m)
+  target_link_libraries(${t} PUBLIC PkgConfig::FFTW PkgConfig::NLOPT PkgConfig::LAPACK Threads::Threads m)
   target_include_directories(${t} INTERFACE
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/src/core> $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/vehsim>)
   set_target_properties(${t} PROPERTIES OUTPUT_NAME vehsim LINKER_LANGUAGE C)
@@ -110,7 +110,7 @@ target_compile_definitions(vehsim_module PRIVATE
   $<TARGET_PROPERTY:vehsim_lua_dir,INTERFACE_COMPILE_DEFINITIONS>)
 target_include_directories(vehsim_module PRIVATE ${PROJECT_SOURCE_DIR}/src/lib
   ${PROJECT_SOURCE_DIR}/src/lua ${PROJECT_SOURCE_DIR}/src/core ${LUA_INCLUDE_DIRS})
-target_link_libraries(vehsim_module PRIVATE PkgConfig::FFTW PkgConfig::NLOPT Threads::Threads m
+target_link_libraries(vehsim_module PRIVATE PkgConfig::FFTW PkgConfig::NLOPT PkgConfig::LAPACK Threads::Threads m
   ${CMAKE_DL_LIBS} "-Wl,--version-script=${PROJECT_BINARY_DIR}/vehsim_module.map" -Wl,-z,nodelete)
 set_target_properties(vehsim_module PROPERTIES OUTPUT_NAME vehsim PREFIX ""
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/lua-cmod
@@ -157,7 +157,7 @@ includedir=@VEHSIM_PC_INCLUDEDIR@
 Name: vehsim
 Description: Pitch-plane vehicle suspension simulation: the C core
 Version: @PROJECT_VERSION@
-Requires.private: fftw3, nlopt
+Requires.private: fftw3, nlopt, lapack
 Libs: -L\${libdir} -lvehsim
 Libs.private: -lm -lpthread
 Cflags: -I\${includedir}

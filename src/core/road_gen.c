@@ -7,7 +7,7 @@
 #include <string.h>
 
 #define PI 3.14159265358979323846
-#define ISO_N0 0.1 /* cycle/m, ISO 8608 reference spatial frequency */
+#define ISO_N0 VS_ISO8608_N0 /* cycle/m, ISO 8608 reference spatial frequency */
 
 /* ---- parameter checks ------------------------------------------------------ */
 
@@ -378,6 +378,13 @@ vs_status vs_road_ditch_bump(double lead_in, double ditch_depth, double ditch_wi
 
 /* ---- ISO 8608 --------------------------------------------------------------- */
 
+double vs_iso8608_psd(double gd_n0, double n0, double w, double n)
+{
+    if (w == 2.0) /* the standard's waviness, as the generator always computed it */
+        return gd_n0 * (n0 / n) * (n0 / n);
+    return gd_n0 * pow(n / n0, -w);
+}
+
 vs_status vs_iso8608_class_gd(const char *cls, double *gd_n0, vs_error *err)
 {
     if (!cls || !cls[0] || cls[1] || toupper((unsigned char)cls[0]) < 'A' ||
@@ -478,7 +485,7 @@ static vs_status iso_synthesise(const vs_iso8608 *p, const iso_grid *g, double *
     double dn = 1 / p->length;
     for (size_t i = g->i_min; i <= g->i_max; i++) {
         double n = (double)i * dn;
-        double gd = p->gd_n0 * (ISO_N0 / n) * (ISO_N0 / n);
+        double gd = vs_iso8608_psd(p->gd_n0, ISO_N0, 2.0, n);
         double a = sqrt(2 * gd * dn);
         double u = (double)(splitmix64_at(p->seed, i) >> 11) * 0x1.0p-53;
         double phi = 2 * PI * u;

@@ -123,6 +123,14 @@ typedef struct vs_iso8608 {
     uint64_t seed;  /* phases; same seed -> same phases on every platform       */
 } vs_iso8608;
 
+/* ISO 8608's displacement PSD G_d(n) = gd_n0 (n/n0)^-w (m^3, n in cycle/m;
+ * the standard's n0 = 0.1 and w = 2), and the band of spatial frequencies
+ * over which the standard defines it (cycle/m). */
+double vs_iso8608_psd(double gd_n0, double n0, double w, double n);
+#define VS_ISO8608_N0 0.1
+#define VS_ISO8608_N_LOW 0.011
+#define VS_ISO8608_N_HIGH 2.83
+
 /* G_d(n0) in m^3 of an ISO 8608 class, the class's geometric mean: "A" 16e-6,
  * "B" 64e-6, ... "H" 262144e-6 (x4 per class; case-insensitive). */
 vs_status vs_iso8608_class_gd(const char *cls, double *gd_n0, vs_error *err);

@@ -26,15 +26,15 @@ static const char *const dof_names[] = {"cg.z", "pitch.angle", "wheel1.z", "whee
  * rate, spring/damper/bumpstop force. */
 enum { PER_POINT = 3, PER_WHEEL = 6, PER_AXLE = 5, FIXED = 7 };
 
-static int channel_count(const vs_vehicle *v)
+int vs_channel_count(const vs_vehicle *v)
 {
     return FIXED + PER_POINT * v->n_points + (PER_WHEEL + PER_AXLE) * v->n_axles;
 }
 
-static void name_channels(vs_run *r, const vs_vehicle *v)
+void vs_channel_names(const vs_vehicle *v, char (*names)[VS_CHANNEL_NAME_MAX])
 {
     int k = 0;
-#define NAME(...) snprintf(r->names[k++], VS_CHANNEL_NAME_MAX, __VA_ARGS__)
+#define NAME(...) snprintf(names[k++], VS_CHANNEL_NAME_MAX, __VA_ARGS__)
     NAME("time");
     NAME("cg.z"); NAME("cg.vz"); NAME("cg.az");
     NAME("pitch.angle"); NAME("pitch.rate"); NAME("pitch.acc");
@@ -60,14 +60,13 @@ int vs_run_channel_index(const vs_run *run, const char *name)
     return -1;
 }
 
-/* Record every channel at output instant `slot`. */
-static void record(vs_run *r, const vs_model *m, size_t slot, double t, const double *y,
-                   const vs_eval *e)
+void vs_channel_values(const vs_model *m, double t, const double *y, const vs_eval *e,
+                       double *out)
 {
     const int n = m->n_dof;
     const double *q = y, *qd = y + n, *qdd = e->qdd;
     int k = 0;
-#define PUT(value) (r->data[(size_t)(k++) * r->capacity + slot] = (value))
+#define PUT(value) (out[k++] = (value))
     PUT(t);
     PUT(q[0]); PUT(qd[0]); PUT(qdd[0]);
     PUT(q[1]); PUT(qd[1]); PUT(qdd[1]);
@@ -88,6 +87,16 @@ static void record(vs_run *r, const vs_model *m, size_t slot, double t, const do
         PUT(s->damper_force); PUT(s->bumpstop_force);
     }
 #undef PUT
+}
+
+/* Record every channel at output instant `slot`. */
+static void record(vs_run *r, const vs_model *m, size_t slot, double t, const double *y,
+                   const vs_eval *e)
+{
+    double values[VS_CHANNEL_MAX];
+    vs_channel_values(m, t, y, e, values);
+    for (int k = 0; k < r->n_channels; k++)
+        r->data[(size_t)k * r->capacity + slot] = values[k];
 }
 
 static vs_status check_options(const vs_sim_options *o, size_t *n_out, int *steps_per_output,
@@ -128,7 +137,7 @@ static vs_run *run_alloc(const vs_vehicle *v, size_t capacity)
     vs_run *r = calloc(1, sizeof *r);
     if (!r)
         return NULL;
-    r->n_channels = channel_count(v);
+    r->n_channels = vs_channel_count(v);
     r->names = calloc((size_t)r->n_channels, sizeof *r->names);
     r->data = malloc((size_t)r->n_channels * capacity * sizeof *r->data);
     if (!r->names || !r->data) {
@@ -136,7 +145,7 @@ static vs_run *run_alloc(const vs_vehicle *v, size_t capacity)
         return NULL;
     }
     r->capacity = capacity;
-    name_channels(r, v);
+    vs_channel_names(v, r->names);
     return r;
 }
 

@@ -28,6 +28,16 @@ typedef struct vs_sim_options {
 void vs_sim_options_default(vs_sim_options *o);
 
 #define VS_CHANNEL_NAME_MAX (VS_NAME_MAX + 24) /* a point name + ".az" etc. */
+/* The most channels a run has: time, cg, pitch, 3 per point, 11 per axle. */
+#define VS_CHANNEL_MAX (7 + 3 * VS_MAX_POINTS + 11 * VS_MAX_AXLES)
+
+/* The channels of a vehicle (the one list of them, also used by linear.c):
+ * how many, their names in order, and their values at time t in state
+ * y = (q, q̇) with the model's evaluation e there (out: vs_channel_count). */
+int vs_channel_count(const vs_vehicle *v);
+void vs_channel_names(const vs_vehicle *v, char (*names)[VS_CHANNEL_NAME_MAX]);
+void vs_channel_values(const vs_model *m, double t, const double *y, const vs_eval *e,
+                       double *out);
 
 typedef struct vs_run {
     int n_dof, n_axles, n_points;
