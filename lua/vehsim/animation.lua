@@ -140,6 +140,10 @@ local function default_geometry(v, stations)
   return box_geometry(v, stations), nil
 end
 
+-- The vehicle's line sets and the file they came from (nil: the plain box); stations are
+-- the axles' distances behind the front axle. Also used by vs.plot.modes.
+M.default_geometry = default_geometry
+
 -- ---- kinematics -------------------------------------------------------------------------------
 
 local function num(v) return string.format("%.4f", v) end

@@ -68,6 +68,9 @@ vs.show = require("vehsim.show").show
 vs.report = require "vehsim.report"
 vs.animation = require "vehsim.animation"; vs.animate = vs.animation.animate  -- side-view GIFs
 vs.minimize = require "vehsim.minimize"  -- vs.minimize{ f =, x0 =, ... } (INTERFACE.md)
+local linear = require "vehsim.linear"  -- linearised vehicle: modes, FRFs, spectral ride values
+vs.linearise, vs.modes, vs.frf, vs.ride_spectrum = linear.linearise, linear.modes, linear.frf, linear.ride_spectrum
+require "vehsim.plot_linear"  -- adds vs.plot.frf, vs.plot.modes, vs.plot.ride_spectrum
 local study = require "vehsim.study"
 vs.optimise, vs.optimize = study.optimise, study.optimise -- suspension studies over scenarios
 vs.sweep, vs.multistart = study.sweep, study.multistart   -- design-space maps, several starts

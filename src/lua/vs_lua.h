@@ -98,6 +98,9 @@ int vs_lua_open_optim(lua_State *L);
  * core.tyre.spokes. */
 int vs_lua_open_tyre(lua_State *L);
 
+/* The linearised vehicle (l_linear.c): core.linear.linearise, lin:modes, ... */
+int vs_lua_open_linear(lua_State *L);
+
 /* The C module "vehsim.core". */
 int luaopen_vehsim_core(lua_State *L);
 
