@@ -331,6 +331,9 @@ vs_status vs_linear_modes(const vs_linear *lin, vs_mode *osc, int *n_osc, vs_mod
 
 /* ---- frequency response -------------------------------------------------------- */
 
+/* |re| + |im|: a pivot size without a square root. */
+static double norm1(double complex z) { return fabs(creal(z)) + fabs(cimag(z)); }
+
 /* Solve M x = b (n complex unknowns) by Gaussian elimination with partial
  * pivoting; M and b are overwritten. Returns 0 when M is singular. */
 static int solve_complex(int n, double complex *mat, double complex *b)
@@ -338,7 +341,7 @@ static int solve_complex(int n, double complex *mat, double complex *b)
     for (int col = 0; col < n; col++) {
         int piv = col;
         for (int r = col + 1; r < n; r++)
-            if (cabs(mat[r * n + col]) > cabs(mat[piv * n + col]))
+            if (norm1(mat[r * n + col]) > norm1(mat[piv * n + col]))
                 piv = r;
         if (mat[piv * n + col] == 0)
             return 0;
