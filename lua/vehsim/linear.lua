@@ -9,7 +9,7 @@
 --   vs.frf(v | lin, { speed = km/h, output = "cg.az", frequencies = {...} | { from, to, count } })
 --     -> { frequency, amplitude, phase (deg), real, imag, output, speed }
 --   vs.ride_spectrum(v | lin, { speed = km/h, road = "C" | { gd =, w = 2, n0 = 0.1 } | route,
---              output = "cg.az", weighting = "Wb", duration = 14400 s, count = 1024 })
+--              output = "cg.az", weighting = "Wb", duration = 14400 s, count = 512 })
 --     -> { frequency, psd, rms, vdv_estimate, duration, band, ... }
 -- The linearisation options may also be given to vs.modes / vs.frf / vs.ride_spectrum
 -- when they are handed a vehicle.

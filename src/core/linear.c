@@ -289,20 +289,32 @@ static int by_frequency(const void *a, const void *b)
     return (fa > fb) - (fa < fb);
 }
 
-vs_status vs_linear_modes(const vs_linear *lin, vs_mode *osc, int *n_osc, vs_mode *real,
-                          int *n_real, vs_error *err)
+/* Eigenvalues wr + i·wi and right eigenvectors of A (LAPACK's real format:
+ * for a pair j, j+1 with wi[j] > 0, columns j and j+1 of vr hold Re and Im). */
+static vs_status eigen(const vs_linear *lin, double *wr, double *wi, double *vr, vs_error *err)
 {
     const int ns = lin->n_states;
     double a[VS_LINEAR_MAX_STATES * VS_LINEAR_MAX_STATES]; /* column-major for LAPACK */
     for (int r = 0; r < ns; r++)
         for (int c = 0; c < ns; c++)
             a[c * ns + r] = lin->a[r * ns + c];
-    double wr[VS_LINEAR_MAX_STATES], wi[VS_LINEAR_MAX_STATES];
-    double vr[VS_LINEAR_MAX_STATES * VS_LINEAR_MAX_STATES], work[64 * VS_LINEAR_MAX_STATES], dummy;
+    double work[64 * VS_LINEAR_MAX_STATES], dummy;
     int lwork = (int)(sizeof work / sizeof *work), info = 0, one = 1;
     dgeev_("N", "V", &ns, a, &ns, wr, wi, &dummy, &one, vr, &ns, work, &lwork, &info);
     if (info != 0)
         return vs_error_set(err, VS_ERR_NOCONVERGE, "modes: LAPACK dgeev failed (info = %d)", info);
+    return VS_OK;
+}
+
+vs_status vs_linear_modes(const vs_linear *lin, vs_mode *osc, int *n_osc, vs_mode *real,
+                          int *n_real, vs_error *err)
+{
+    const int ns = lin->n_states;
+    double wr[VS_LINEAR_MAX_STATES], wi[VS_LINEAR_MAX_STATES];
+    double vr[VS_LINEAR_MAX_STATES * VS_LINEAR_MAX_STATES];
+    vs_status st = eigen(lin, wr, wi, vr, err);
+    if (st != VS_OK)
+        return st;
     *n_osc = *n_real = 0;
     for (int j = 0; j < ns; j++) {
         double complex v[VS_LINEAR_MAX_STATES];
@@ -452,6 +464,96 @@ double vs_road_psd_eval(const vs_road_psd *p, double n)
     return p->g[lo] + t * (p->g[hi] - p->g[lo]);
 }
 
+/* The response of output k in modal form, for many frequencies at once: with
+ * A = V Λ V⁻¹, H(ω) = Σ_m g_m/(jω − λ_m)·Σ_i e_i(ω)(P_h + jω P_r)[m][i] + Σ_i e_i(ω)(d_h + jω d_r)_i,
+ * g = C_k V, P = V⁻¹B, e_i = exp(−jωτ_i): O(n) a frequency instead of O(n³). */
+typedef struct modal_form {
+    int ns, na;
+    double complex lam[VS_LINEAR_MAX_STATES], g[VS_LINEAR_MAX_STATES];
+    double complex ph[VS_LINEAR_MAX_STATES][VS_MAX_AXLES], pr[VS_LINEAR_MAX_STATES][VS_MAX_AXLES];
+    double dh[VS_MAX_AXLES], dr[VS_MAX_AXLES], tau[VS_MAX_AXLES];
+} modal_form;
+
+static double complex modal_frf(const modal_form *mf, double f)
+{
+    const double w = 2 * PI * f;
+    double complex e[VS_MAX_AXLES], h = 0;
+    for (int i = 0; i < mf->na; i++) {
+        e[i] = cexp(-I * w * mf->tau[i]);
+        h += e[i] * (mf->dh[i] + I * w * mf->dr[i]);
+    }
+    for (int m = 0; m < mf->ns; m++) {
+        double complex u = 0;
+        for (int i = 0; i < mf->na; i++)
+            u += e[i] * (mf->ph[m][i] + I * w * mf->pr[m][i]);
+        h += mf->g[m] * u / (I * w - mf->lam[m]);
+    }
+    return h;
+}
+
+/* Build the modal form; returns 0 when A's eigenvectors are too ill-conditioned
+ * for it (checked against the direct solve at three frequencies). */
+static int modal_build(const vs_linear *lin, int k, double speed, double f_check[3], modal_form *mf)
+{
+    const int ns = lin->n_states, na = lin->n_axles;
+    double wr[VS_LINEAR_MAX_STATES], wi[VS_LINEAR_MAX_STATES];
+    double vr[VS_LINEAR_MAX_STATES * VS_LINEAR_MAX_STATES];
+    vs_error err;
+    if (eigen(lin, wr, wi, vr, &err) != VS_OK)
+        return 0;
+    double complex v[VS_LINEAR_MAX_STATES * VS_LINEAR_MAX_STATES]; /* row-major V */
+    for (int j = 0; j < ns; j++) {
+        if (wi[j] != 0 && j + 1 < ns) {
+            for (int r = 0; r < ns; r++) {
+                double complex z = vr[j * ns + r] + I * vr[(j + 1) * ns + r];
+                v[r * ns + j] = z;
+                v[r * ns + j + 1] = conj(z);
+            }
+            mf->lam[j] = wr[j] + I * wi[j];
+            mf->lam[j + 1] = wr[j] - I * wi[j];
+            j++;
+        } else {
+            for (int r = 0; r < ns; r++)
+                v[r * ns + j] = vr[j * ns + r];
+            mf->lam[j] = wr[j];
+        }
+    }
+    mf->ns = ns;
+    mf->na = na;
+    for (int m = 0; m < ns; m++) {
+        mf->g[m] = 0;
+        for (int c = 0; c < ns; c++)
+            mf->g[m] += lin->c[k * ns + c] * v[c * ns + m];
+    }
+    for (int col = 0; col < 2 * na; col++) { /* P = V⁻¹[B_h B_r], a column at a time */
+        double complex mat[VS_LINEAR_MAX_STATES * VS_LINEAR_MAX_STATES], b[VS_LINEAR_MAX_STATES];
+        memcpy(mat, v, sizeof(double complex) * (size_t)(ns * ns));
+        const double *bm = col < na ? lin->b_height : lin->b_rate;
+        for (int r = 0; r < ns; r++)
+            b[r] = bm[r * na + col % na];
+        if (!solve_complex(ns, mat, b))
+            return 0;
+        for (int m = 0; m < ns; m++) {
+            if (col < na)
+                mf->ph[m][col] = b[m];
+            else
+                mf->pr[m][col - na] = b[m];
+        }
+    }
+    for (int i = 0; i < na; i++) {
+        mf->dh[i] = lin->d_height[k * na + i];
+        mf->dr[i] = lin->d_rate[k * na + i];
+        mf->tau[i] = (lin->contact_x[0] - lin->contact_x[i]) / speed;
+    }
+    for (int c = 0; c < 3; c++) {
+        int ok;
+        double complex direct = frf(lin, k, speed, f_check[c], &ok), modal = modal_frf(mf, f_check[c]);
+        if (!ok || !(cabs(modal - direct) <= 1e-9 * cabs(direct) + 1e-300))
+            return 0;
+    }
+    return 1;
+}
+
 vs_status vs_linear_ride(const vs_linear *lin, int k, double speed, const vs_road_psd *p,
                          vs_weighting w, double n_low, double n_high, size_t count,
                          vs_ride_spectrum *out, double *rms, vs_error *err)
@@ -475,11 +577,14 @@ vs_status vs_linear_ride(const vs_linear *lin, int k, double speed, const vs_roa
         out->count = count;
     }
     const double step = log(n_high / n_low) / (double)(count - 1);
+    double f_check[3] = {speed * n_low, speed * sqrt(n_low * n_high), speed * n_high};
+    modal_form mf;
+    const int modal = modal_build(lin, k, speed, f_check, &mf);
     double sum = 0;
     for (size_t j = 0; j < count; j++) {
         double n = n_low * exp(step * (double)j), f = speed * n;
-        int ok;
-        double complex h = frf(lin, k, speed, f, &ok);
+        int ok = 1;
+        double complex h = modal ? modal_frf(&mf, f) : frf(lin, k, speed, f, &ok);
         if (!ok) {
             vs_ride_spectrum_free(out);
             return vs_error_set(err, VS_ERR_INPUT, "ride_spectrum: the system is singular at "

@@ -214,7 +214,7 @@ static int lin_ride(lua_State *L)
     if (!lua_isnoneornil(L, 5) && vs_weighting_parse(luaL_checkstring(L, 5), &w, &err) != VS_OK)
         return vs_lua_raise(L, &err);
     double n_low = luaL_optnumber(L, 6, VS_ISO8608_N_LOW), n_high = luaL_optnumber(L, 7, VS_ISO8608_N_HIGH);
-    lua_Integer count = luaL_optinteger(L, 8, 1024);
+    lua_Integer count = luaL_optinteger(L, 8, 512);
     vs_ride_spectrum s;
     if (vs_linear_ride(lin, k, speed, &p, w, n_low, n_high, count > 0 ? (size_t)count : 0, &s, NULL,
                        &err) != VS_OK)
