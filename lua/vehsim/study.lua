@@ -41,6 +41,7 @@ local files = require "vehsim.files"
 local legacy = require "vehsim.legacy"
 local lfs = require "lfs"
 local minimize = require "vehsim.minimize"
+local spectral = require "vehsim.linear_study" -- spectral scenarios (no simulation)
 
 -- the `vs` namespace, looked up when a study runs (it is being built while
 -- this module loads)
@@ -151,6 +152,7 @@ local function parse_scenarios(spec, study)
   for k, s in ipairs(spec) do
     local where = string.format("scenarios[%d]", k)
     if type(s) ~= "table" then fail("%s must be a table", where) end
+    if s.spectral then list[k] = spectral.scenario(s, where, study, fail, names); goto next end -- linear_study.lua
     check_fields(s, set { "route", "speed", "weight", "name", "options" }, where)
     local route = s.route
     local route_name = type(route) == "string" and route or nil
@@ -171,6 +173,7 @@ local function parse_scenarios(spec, study)
     names[name] = true
     list[k] = { name = name, route = route, route_name = route_name, speed = s.speed, weight = weight,
                 options = opts }
+    ::next::
   end
   return list
 end
@@ -271,7 +274,7 @@ function M.evaluate(ctx, points)
     local w = vehicle_at(ctx, x)
     for _, s in ipairs(scenarios) do jobs[#jobs + 1] = { w, s.route, s.options } end
   end
-  local runs, errors = V().simulate_many(jobs)
+  local runs, errors = spectral.simulate_many(jobs) -- simulated, or spectral (linear_study.lua)
   local results = {}
   for t, x in ipairs(points) do
     local base = (t - 1) * #scenarios
@@ -618,11 +621,13 @@ end
 function M.Best:compare(baseline_vehicle)
   local out = {}
   for k, s in ipairs(self.scenarios) do
+    if spectral.skip(s) then goto next end -- nothing to simulate
     local a = V().simulate(baseline_vehicle, s.route, s.options)
     local b = V().simulate(self.vehicle, s.route, s.options)
     local c = V().report.compare(a, b, { titles = { "baseline", "optimum" } })
     c:write(string.format("%s/compare_%d", self.output, k))
     out[k] = c
+    ::next::
   end
   return out
 end
