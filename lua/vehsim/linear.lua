@@ -199,6 +199,9 @@ function Linear:frf(opts) return frf(self, opts, 2) end
 
 -- ---- spectral ride values -----------------------------------------------------------------------
 
+-- Routes are immutable: their PSDs are kept while the route lives (weak keys).
+local route_psds = setmetatable({}, { __mode = "k" })
+
 -- A road's displacement PSD for core.linear: ISO 8608 by class or parameters, or a
 -- route's own PSD by Welch over heights sampled every dx (opts.dx, 0.05 m).
 local function road_psd(road, opts, level)
@@ -209,12 +212,19 @@ local function road_psd(road, opts, level)
   end
   if type_name(road) == "vehsim.route" then
     local dx = opts.dx or 0.05
+    local key = tostring(dx) .. "|" .. tostring(opts.welch and table.concat({ opts.welch.segment or "",
+      opts.welch.overlap or "", opts.welch.window or "", opts.welch.detrend or "" }, ","))
+    local cached = route_psds[road] and route_psds[road][key]
+    if cached then return cached[1], cached[2] end
     local x0, x1 = road:start(), road:finish()
     local h = {}
     for k = 0, math.floor((x1 - x0) / dx) do h[#h + 1] = road:height(x0 + k * dx) end
     if #h < 64 then fail(level + 1, "vs.ride_spectrum: the route is too short for a PSD (%d samples at dx = %g m)", #h, dx) end
     local psd = core.spectrum.psd(h, dx, opts.welch)
-    return { n = psd.f, g = psd.value }, string.format("route PSD (Welch, %d averages)", psd.averages)
+    local result = { { n = psd.f, g = psd.value }, string.format("route PSD (Welch, %d averages)", psd.averages) }
+    route_psds[road] = route_psds[road] or {}
+    route_psds[road][key] = result
+    return result[1], result[2]
   end
   if type(road) == "table" then
     if road.class then return road_psd(road.class, opts, level + 1) end
