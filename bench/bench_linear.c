@@ -1,6 +1,6 @@
 /* bench_linear.c — cost of the linear analysis (linear.h) on a 2-axle linear test
  * vehicle: µs per linearisation, per eigen-decomposition (modes), per FRF point
- * and per spectral ride evaluation (1024 and 256 grid points), against a 25 s
+ * and per spectral ride evaluation (512 and 256 grid points), against a 25 s
  * simulation (dt = 1 ms) measured in the same moment. Prints figures only. */
 #include <stdio.h>
 #include <time.h>
@@ -51,7 +51,7 @@ int main(void)
 
     vs_road_psd psd = {.gd_n0 = 256e-6, .n0 = 0.1, .w = 2};
     double t_ride[2], rms;
-    const size_t counts[2] = {1024, 256};
+    const size_t counts[2] = {512, 256};
     for (int c = 0; c < 2; c++) {
         reps = 200;
         t0 = now();
@@ -80,7 +80,7 @@ int main(void)
     for (int c = 0; c < 2; c++)
         printf("spectral ride r.m.s., %4zu points:                 %8.1f µs\n", counts[c],
                1e6 * t_ride[c]);
-    printf("baseline: 25 s simulation at dt = 1 ms:            %8.1f µs (%.0fx a 1024-point spectral value)\n",
+    printf("baseline: 25 s simulation at dt = 1 ms:            %8.1f µs (%.0fx a 512-point spectral value)\n",
            1e6 * t_sim, t_sim / t_ride[0]);
     return 0;
 }

@@ -17,18 +17,11 @@
 --   list of them, each legend with its r.m.s.; opts: titles, title, size, terminal / output.
 -- Every text goes to gnuplot through plot.xy's quoting (titles, labels).
 local plot = require "vehsim.plot"
-require "vehsim.plot_run"
+require "vehsim.plot_more"
 local animation = require "vehsim.animation"
 local linear = require "vehsim.linear"
 
-local function wrap(name, fn)
-  return function(...)
-    local result = table.pack(pcall(fn, ...))
-    if result[1] then return table.unpack(result, 2, result.n) end
-    local err = tostring(result[2]):gsub("^vs%.plot%.xy: ", "")
-    error(name .. ": " .. err, 2)
-  end
-end
+local wrap = plot.wrap -- errors at the caller's line, named after the function (plot_more.lua)
 
 local function list_of(results, field, what)
   if type(results) ~= "table" then error(what .. " must be a result or a list of results", 0) end

@@ -170,6 +170,7 @@ local function wrap(name, fn)
 end
 
 plot.operating_range = wrap("vs.plot.operating_range", operating_range)
+plot.wrap = wrap -- for the other plot modules (plot_linear.lua)
 
 -- ---- spectra ------------------------------------------------------------------------------
 

@@ -84,18 +84,14 @@ static int lin_matrices(lua_State *L)
     const vs_linear *lin = check_linear(L, 1);
     const int ns = lin->n_states, na = lin->n_axles, no = lin->n_outputs;
     lua_createtable(L, 0, 10);
-    push_matrix(L, lin->a, ns, ns);
-    lua_setfield(L, -2, "a");
-    push_matrix(L, lin->b_height, ns, na);
-    lua_setfield(L, -2, "b_height");
-    push_matrix(L, lin->b_rate, ns, na);
-    lua_setfield(L, -2, "b_rate");
-    push_matrix(L, lin->c, no, ns);
-    lua_setfield(L, -2, "c");
-    push_matrix(L, lin->d_height, no, na);
-    lua_setfield(L, -2, "d_height");
-    push_matrix(L, lin->d_rate, no, na);
-    lua_setfield(L, -2, "d_rate");
+    const struct { const char *name; const double *m; int rows, cols; } mats[] = {
+        {"a", lin->a, ns, ns},           {"b_height", lin->b_height, ns, na},
+        {"b_rate", lin->b_rate, ns, na}, {"c", lin->c, no, ns},
+        {"d_height", lin->d_height, no, na}, {"d_rate", lin->d_rate, no, na}};
+    for (size_t i = 0; i < sizeof mats / sizeof *mats; i++) {
+        push_matrix(L, mats[i].m, mats[i].rows, mats[i].cols);
+        lua_setfield(L, -2, mats[i].name);
+    }
     push_names(L, lin->state_names, ns);
     lua_setfield(L, -2, "states");
     push_names(L, lin->output_names, no);

@@ -45,6 +45,18 @@ static vs_vehicle half_car(double k, double c3, double c4, double ct, double kt[
     return v;
 }
 
+/* The linear half car most checks use (symmetric dampers 8 kN·s/m), linearised
+ * with the default options. */
+static void standard_half_car(vs_vehicle *v, vs_linear *lin)
+{
+    double kt[2];
+    *v = half_car(2.0e5, 8000, 8000, 1500, kt);
+    vs_linear_options o;
+    vs_linear_options_default(&o);
+    vs_error err;
+    CHECK(vs_linearise(v, &o, lin, &err) == VS_OK);
+}
+
 /* Eigenvalues of the textbook half car q = (z, θ nose-down, w1, w2) with
  * suspension deflection δi = z − xi·θ − wi: M q̈ + C q̇ + K q = 0, as the
  * first-order system's eigenvalues with Im >= 0, sorted by |λ|. */
@@ -154,13 +166,10 @@ static double complex phasor(const double *x, const double *t, size_t k0, size_t
 static void check_frf_against_simulation(void)
 {
     const double speed = 10.0, amp = 1e-3, lead = 5.0;
-    double kt[2];
-    vs_vehicle v = half_car(2.0e5, 8000, 8000, 1500, kt);
-    vs_linear_options o;
-    vs_linear_options_default(&o);
+    vs_vehicle v;
     static vs_linear lin;
     vs_error err;
-    CHECK(vs_linearise(&v, &o, &lin, &err) == VS_OK);
+    standard_half_car(&v, &lin);
     const double freqs[5] = {0.7, 1.6, 3.5, 8.0, 14.0};
     const char *outputs[3] = {"cg.az", "axle2.damper_force", "wheel1.force"};
     for (int fi = 0; fi < 5; fi++) {
@@ -245,13 +254,10 @@ static vs_route *periodic_iso_road(double length, uint64_t seed, vs_error *err)
 static void check_spectral_rms(void)
 {
     const double speed = 40 / 3.6, length = 1000;
-    double kt[2];
-    vs_vehicle v = half_car(2.0e5, 8000, 8000, 1500, kt);
-    vs_linear_options o;
-    vs_linear_options_default(&o);
+    vs_vehicle v;
     static vs_linear lin;
     vs_error err;
-    CHECK(vs_linearise(&v, &o, &lin, &err) == VS_OK);
+    standard_half_car(&v, &lin);
     vs_road_psd psd = {.gd_n0 = 256e-6, .n0 = 0.1, .w = 2};
     const char *outputs[2] = {"cg.az", "axle1.deflection"};
     vs_weighting wt[2] = {VS_WEIGHTING_WB, VS_WEIGHTING_NONE};
@@ -319,13 +325,10 @@ static double log_decrement_damping(const double *x, size_t n, int *peaks)
 
 static void check_free_decay(void)
 {
-    double kt[2];
-    vs_vehicle v = half_car(2.0e5, 8000, 8000, 1500, kt);
-    vs_linear_options o;
-    vs_linear_options_default(&o);
+    vs_vehicle v;
     static vs_linear lin;
     vs_error err;
-    CHECK(vs_linearise(&v, &o, &lin, &err) == VS_OK);
+    standard_half_car(&v, &lin);
     vs_mode osc[VS_LINEAR_MAX_STATES], real[VS_LINEAR_MAX_STATES];
     int n_osc, n_real;
     CHECK(vs_linear_modes(&lin, osc, &n_osc, real, &n_real, &err) == VS_OK);
@@ -363,13 +366,10 @@ static void check_free_decay(void)
 
 static void check_errors(void)
 {
-    double kt[2];
-    vs_vehicle v = half_car(2.0e5, 8000, 8000, 1500, kt);
-    vs_linear_options o;
-    vs_linear_options_default(&o);
+    vs_vehicle v;
     static vs_linear lin;
     vs_error err;
-    CHECK(vs_linearise(&v, &o, &lin, &err) == VS_OK);
+    standard_half_car(&v, &lin);
     double re, im;
     CHECK(vs_linear_frf(&lin, 0, 0.0, 1.0, &re, &im, &err) == VS_ERR_INPUT);
     CHECK_CONTAINS(err.message, "speed = 0");
