@@ -50,8 +50,9 @@ find_package(Threads REQUIRED)
 target_link_libraries(vehsim_core PUBLIC PkgConfig::FFTW PkgConfig::NLOPT PkgConfig::LAPACK Threads::Threads m)
 set_target_properties(vehsim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 # the FRF's complex arithmetic: textbook formulas, no C99 Annex G NaN/inf recovery
-# (its operands are finite; 4x faster)
-set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/linear.c PROPERTIES COMPILE_OPTIONS -fcx-limited-range)
+# (its operands are finite; 2-4x faster). GCC's flag; clang before 18 has none.
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/linear.c PROPERTIES
+  COMPILE_OPTIONS $<$<C_COMPILER_ID:GNU>:-fcx-limited-range>)
 
 # ---- Lua bindings + executable ----------------------------------------------
 file(GLOB VEHSIM_BINDING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/lua/*.c)
