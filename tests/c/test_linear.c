@@ -2,13 +2,17 @@
  *  - modes of the textbook linear half car (mass, damping and stiffness
  *    matrices assembled here, eigenvalues of its own state matrix), within
  *    0.1 % in frequency and damping ratio, for the mean, compression and
- *    rebound slopes of an asymmetric damper;
+ *    rebound slopes of an asymmetric damper, and a progressive spring at the
+ *    tangent slope of its static stage;
  *  - the FRF against the steady-state response of vs_simulate over small
- *    sinusoidal roads at five frequencies (amplitude within 1 %, phase 1°);
+ *    sinusoidal roads at five frequencies (amplitude within 1 %, phase 1°), on
+ *    the half car and on a vehicle with inclined leading arms and a pitched
+ *    equilibrium (the geometry the textbook leaves out);
  *  - the spectral r.m.s. against long simulations over ISO 8608 class C
  *    roads (three seeds) within 3 %;
  *  - damping ratios against the logarithmic decrement of a simulated free
- *    decay in each body mode, within 1 %. */
+ *    decay started in each mode, within 1 %, damped frequencies from its
+ *    peaks within 0.1 %, on both vehicles. */
 #include "check.h"
 #include "linear.h"
 #include "road_gen.h"
@@ -101,11 +105,20 @@ static int textbook_eigenvalues(const vs_vehicle *v, double k, double c, const d
     return m;
 }
 
-static void check_modes(double c3, double c4, vs_linear_damping d, const char *label)
+/* progressive: springs of 200 / 300 / 500 kN/m stages (knees at -0.2 and -0.3 m)
+ * whose static deflections (-0.246 m front, -0.214 m rear) lie in the 300 kN/m stage:
+ * the tangent slope there is the textbook's k. */
+static void check_modes(double c3, double c4, vs_linear_damping d, const char *label, int progressive)
 {
-    const double k = 2.0e5, ct = 1500;
+    const double k = progressive ? 3.0e5 : 2.0e5, ct = 1500;
     double kt[2];
-    vs_vehicle v = half_car(k, c3, c4, ct, kt);
+    vs_vehicle v = half_car(2.0e5, c3, c4, ct, kt);
+    if (progressive)
+        for (int i = 0; i < 2; i++) {
+            double x[6] = {-0.5, -0.3, -0.2, 0.1, 0.2, 0.3}, c[6] = {5e5, 3e5, 2e5, 2e5, 2e5, 2e5};
+            vs_error err;
+            CHECK(vs_charac_init(&v.axle[i].spring.ch, x, c, "spring", &err) == VS_OK);
+        }
     double c = d == VS_LINEAR_COMPRESSION ? c3 : d == VS_LINEAR_REBOUND ? c4 : 0.5 * (c3 + c4);
     double complex lam[4];
     int m = textbook_eigenvalues(&v, k, c, kt, ct, lam);
@@ -163,13 +176,15 @@ static double complex phasor(const double *x, const double *t, size_t k0, size_t
     return a - I * b; /* a cos + b sin = Re((a − jb) e^{jwt}) */
 }
 
-static void check_frf_against_simulation(void)
+static void check_frf_against_simulation(const vs_vehicle *vp, const char *label)
 {
     const double speed = 10.0, amp = 1e-3, lead = 5.0;
-    vs_vehicle v;
+    const vs_vehicle v = *vp;
     static vs_linear lin;
     vs_error err;
-    standard_half_car(&v, &lin);
+    vs_linear_options o;
+    vs_linear_options_default(&o);
+    CHECK(vs_linearise(&v, &o, &lin, &err) == VS_OK);
     const double freqs[5] = {0.7, 1.6, 3.5, 8.0, 14.0};
     const char *outputs[3] = {"cg.az", "axle2.damper_force", "wheel1.force"};
     for (int fi = 0; fi < 5; fi++) {
@@ -207,8 +222,8 @@ static void check_frf_against_simulation(void)
                                 &im, &err) == VS_OK);
             double complex Hl = re + I * im;
             double dphase = carg(Hl / Hs) * 180 / PI;
-            printf("frf %-20s %5.1f Hz: simulated |H| %.6g, linear %.6g (%+.4f %%), phase "
-                   "difference %+.4f deg\n", outputs[oi], f, cabs(Hs), cabs(Hl),
+            printf("frf %s, %-20s %5.1f Hz: simulated |H| %.6g, linear %.6g (%+.4f %%), phase "
+                   "difference %+.4f deg\n", label, outputs[oi], f, cabs(Hs), cabs(Hl),
                    100 * (cabs(Hl) / cabs(Hs) - 1), dphase);
             CHECK_REL(cabs(Hl), cabs(Hs), 0.01);
             CHECK(fabs(dphase) < 1.0);
@@ -301,64 +316,75 @@ static void check_spectral_rms(void)
     }
 }
 
-/* Damping ratio from the logarithmic decrement of successive maxima of x. */
-static double log_decrement_damping(const double *x, size_t n, int *peaks)
+/* Damping ratio from the logarithmic decrement of successive maxima of x
+ * (sampled every dt), and the damped frequency from the maxima's times. */
+static double log_decrement_damping(const double *x, size_t n, double dt, int *peaks, double *fd)
 {
-    double first = 0, last = 0;
+    double first = 0, last = 0, t_first = 0, t_last = 0;
     int count = 0;
     for (size_t k = 1; k + 1 < n; k++)
         if (x[k] > x[k - 1] && x[k] >= x[k + 1] && x[k] > 0) {
-            /* parabolic interpolation of the peak value */
+            /* parabolic interpolation of the peak's value and time */
             double a = x[k - 1], b = x[k], c = x[k + 1], den = a - 2 * b + c;
             double peak = den != 0 ? b - 0.125 * (a - c) * (a - c) / den : b;
-            if (count == 0)
+            double t = ((double)k + (den != 0 ? 0.5 * (a - c) / den : 0)) * dt;
+            if (count == 0) {
                 first = peak;
+                t_first = t;
+            }
             last = peak;
+            t_last = t;
             count++;
             if (last < 1e-3 * first)
                 break;
         }
     *peaks = count;
+    *fd = (count - 1) / (t_last - t_first);
     double delta = log(first / last) / (count - 1);
     return delta / sqrt(4 * PI * PI + delta * delta);
 }
 
-static void check_free_decay(void)
+/* Every oscillatory mode: simulate the free decay started exactly in it, compare. */
+static void check_free_decay(const vs_vehicle *v, const char *label)
 {
-    vs_vehicle v;
     static vs_linear lin;
     vs_error err;
-    standard_half_car(&v, &lin);
+    vs_linear_options o;
+    vs_linear_options_default(&o);
+    CHECK(vs_linearise(v, &o, &lin, &err) == VS_OK);
     vs_mode osc[VS_LINEAR_MAX_STATES], real[VS_LINEAR_MAX_STATES];
     int n_osc, n_real;
     CHECK(vs_linear_modes(&lin, osc, &n_osc, real, &n_real, &err) == VS_OK);
-    for (int j = 0; j < 2; j++) { /* the body modes: start in the mode, watch it decay */
+    CHECK(n_osc == lin.n_dof);
+    for (int j = 0; j < n_osc; j++) {
         const vs_mode *md = &osc[j];
         vs_sim_options so;
         vs_sim_options_default(&so);
         so.speed = 0;
-        so.dt = 1e-4;
-        so.output_dt = 1e-4;
+        so.dt = 2e-5;
+        so.output_dt = 2e-5;
         so.t_end = 6 / md->damped_frequency;
-        /* the mode's real solution Re(ε·v·e^{λt}) at t = 0 (linear damper) */
+        /* the mode's real solution Re(ε·v·e^{λt}) at t = 0 (linear dampers) */
         double scale = 1e-4;
         for (int k = 0; k < lin.n_dof; k++) {
             so.q0[k] = scale * md->vec_re[k];
             so.qd0[k] = scale * md->vec_re[lin.n_dof + k];
         }
         vs_run *run;
-        CHECK(vs_simulate(&v, NULL, &so, &run, &err) == VS_OK);
+        CHECK(vs_simulate(v, NULL, &so, &run, &err) == VS_OK);
         const double *x = vs_run_channel(run, vs_run_channel_index(run, lin.state_names[md->dominant]));
         double *dx = malloc(run->n_out * sizeof *dx);
         for (size_t s = 0; s < run->n_out; s++)
             dx[s] = x[s] - run->equilibrium.q[md->dominant];
         int peaks;
-        double z = log_decrement_damping(dx, run->n_out, &peaks);
-        printf("free decay mode %d (%.4f Hz): log decrement zeta %.5f over %d peaks, modes %.5f "
-               "(%+.3f %%)\n", j + 1, md->frequency, z, peaks, md->damping,
-               100 * (md->damping / z - 1));
+        double fd, z = log_decrement_damping(dx, run->n_out, so.output_dt, &peaks, &fd);
+        printf("free decay, %s, mode %d (%.4f Hz): log decrement zeta %.5f, damped %.5f Hz over %d "
+               "peaks; modes %.5f, %.5f Hz (%+.3f %%, %+.3f %%)\n", label, j + 1, md->frequency, z,
+               fd, peaks, md->damping, md->damped_frequency, 100 * (md->damping / z - 1),
+               100 * (md->damped_frequency / fd - 1));
         CHECK(peaks >= 3);
         CHECK_REL(md->damping, z, 0.01);
+        CHECK_REL(md->damped_frequency, fd, 0.001);
         free(dx);
         vs_run_free(run);
     }
@@ -392,13 +418,24 @@ static void check_errors(void)
 
 int main(void)
 {
-    check_modes(8000, 8000, VS_LINEAR_MEAN, "symmetric damper");
-    check_modes(4000, 12000, VS_LINEAR_MEAN, "mean slope");
-    check_modes(4000, 12000, VS_LINEAR_COMPRESSION, "compression slope");
-    check_modes(4000, 12000, VS_LINEAR_REBOUND, "rebound slope");
+    check_modes(8000, 8000, VS_LINEAR_MEAN, "symmetric damper", 0);
+    check_modes(4000, 12000, VS_LINEAR_MEAN, "mean slope", 0);
+    check_modes(4000, 12000, VS_LINEAR_COMPRESSION, "compression slope", 0);
+    check_modes(4000, 12000, VS_LINEAR_REBOUND, "rebound slope", 0);
+    check_modes(8000, 8000, VS_LINEAR_MEAN, "progressive spring", 1);
     check_errors();
-    check_frf_against_simulation();
     check_spectral_rms();
-    check_free_decay();
+    vs_vehicle v;
+    static vs_linear lin;
+    standard_half_car(&v, &lin);
+    check_free_decay(&v, "half car");
+    /* leading arms inclined 0.12 m, unequal axle loads: a pitched equilibrium, arms
+     * not horizontal, gravity and preloads acting through the geometry */
+    vs_vehicle w = test_vehicle(2, 2.0e5, 8000, 1.2e6, -0.6, 0.12);
+    for (int i = 0; i < 2; i++)
+        vs_charac_linear(&w.axle[i].tyre.damping, 1500, 3.0, NULL);
+    check_free_decay(&w, "inclined leading arms");
+    check_frf_against_simulation(&v, "half car");
+    check_frf_against_simulation(&w, "inclined leading arms");
     return check_summary("test_linear");
 }
