@@ -3,7 +3,8 @@
 --
 --   vs.linearise(v [, { equilibrium =, wheel_equation =, damping = "mean"|"compression"|"rebound" }])
 --     -> lin { a, b_height, b_rate, c, d_height, d_rate (tables of rows), states, inputs,
---              outputs, y0, contact_x }; lin:modes(), lin:frf(opts), lin:ride_spectrum(opts)
+--              outputs, y0, contact_x, kinks (springs, bump stops, tyres sitting on a break
+--              point of their characteristic) }; lin:modes(), lin:frf(opts), lin:ride_spectrum(opts)
 --   vs.modes(v | lin [, opts]) -> list of { frequency, damped_frequency, damping, name, shape,
 --              phase, dominant, eigenvalue }, .overdamped = { { rate, time_constant, ... } }
 --   vs.frf(v | lin, { speed = km/h, output = "cg.az", frequencies = {...} | { from, to, count } })
@@ -120,6 +121,9 @@ function Modes.__tostring(ms)
     lines[#lines + 1] = string.format("  overdamped (%s): rate %.4g 1/s, time constant %.4g s",
                                       m.name, m.rate, m.time_constant)
   end
+  for _, k in ipairs(ms.kinks or {}) do
+    lines[#lines + 1] = "  note: " .. k .. " (linearised with their mean on the point, one side's slope off it)"
+  end
   return table.concat(lines, "\n")
 end
 
@@ -132,7 +136,8 @@ local function modes(x, opts, level)
   local lin = linear_of("vs.modes", x, opts, level + 1)
   local osc, real = lin.core:modes()
   local used = {}
-  local out = { dofs = lin.dofs, vehicle = lin.vehicle, damping = lin.options.damping, overdamped = {} }
+  local out = { dofs = lin.dofs, vehicle = lin.vehicle, damping = lin.options.damping, overdamped = {},
+                kinks = lin.kinks }
   for i, m in ipairs(osc) do out[i] = make_mode(lin, m, used) end
   for i, m in ipairs(real) do
     local md = make_mode(lin, m, {})

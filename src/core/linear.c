@@ -188,6 +188,37 @@ static vs_status rate_columns(const vs_model *m, vs_linear *lin, vs_error *err)
     return VS_OK;
 }
 
+/* Note a characteristic whose equilibrium deflection x is near a break point. */
+static void note_kink(vs_linear *lin, const vs_charac *ch, double x, int axle, const char *what)
+{
+    if (vs_charac_is_zero(ch))
+        return;
+    /* break points x2, x3, 0, x4, x5 and the slopes either side of each */
+    const double at[5] = {ch->x[1], ch->x[2], 0.0, ch->x[3], ch->x[4]};
+    const double below[5] = {ch->c[0], ch->c[1], ch->c[2], ch->c[3], ch->c[4]};
+    const double above[5] = {ch->c[1], ch->c[2], ch->c[3], ch->c[4], ch->c[5]};
+    for (int b = 0; b < 5; b++)
+        if (fabs(x - at[b]) < VS_LINEAR_KINK_NEAR && below[b] != above[b] &&
+            lin->n_kinks < (int)(sizeof lin->kinks / sizeof *lin->kinks)) {
+            snprintf(lin->kinks[lin->n_kinks++], sizeof lin->kinks[0],
+                     "axle%d.%s at %.9g m, %.2g m from the break point at %g m between slopes "
+                     "%g and %g", axle + 1, what, x, fabs(x - at[b]), at[b], below[b], above[b]);
+            return;
+        }
+}
+
+static void note_kinks(vs_linear *lin, const vs_model *m)
+{
+    for (int i = 0; i < m->n_axles; i++) {
+        const vs_axle *a = &m->veh.axle[i];
+        const vs_axle_state *s = &lin->equilibrium.eval.axle[i];
+        note_kink(lin, &a->spring.ch, a->spring.ratio * s->deflection + a->spring.initial, i, "spring");
+        note_kink(lin, &a->bumpstop.ch, a->bumpstop.ratio * s->deflection + a->bumpstop.initial, i,
+                  "bumpstop");
+        note_kink(lin, &a->tyre.stiffness, s->tyre_deflection, i, "tyre");
+    }
+}
+
 static void name_states(vs_linear *lin, const vs_vehicle *v)
 {
     char ch[VS_CHANNEL_MAX][VS_CHANNEL_NAME_MAX];
@@ -243,6 +274,7 @@ vs_status vs_linearise(const vs_vehicle *v, const vs_linear_options *o, vs_linea
     if (evaluate(&m, y0, f0, out->y0))
         return vs_error_set(err, VS_ERR_INPUT, "linearise: a wheel is out of its arm's reach at "
                             "equilibrium");
+    note_kinks(out, &m);
     state_columns(&m, y0, out);
     if ((s = road_columns(&m, y0, out, err)) != VS_OK)
         return s;

@@ -74,9 +74,18 @@ typedef struct vs_linear {
     char output_names[VS_LINEAR_MAX_OUTPUTS][VS_CHANNEL_NAME_MAX];
     double contact_x[VS_MAX_AXLES]; /* road x of each wheel's contact at equilibrium (m) */
     double dof_mass[VS_MAX_DOF];    /* m1, I, m2.. (kinetic-energy weights of the DOF) */
+    /* springs, bump stops and tyres whose equilibrium deflection lies within
+     * VS_LINEAR_KINK_NEAR of a break point of their characteristic, described
+     * ("axle1.bumpstop at 0.05 m, 1e-07 m from the break point at 0.05 m between
+     * slopes 0 and 3e+05 N/m"): their slope is the mean of the two when on the
+     * break point, else the side's, and a mix when within the difference step */
+    int n_kinks;
+    char kinks[3 * VS_MAX_AXLES][160];
     vs_linear_options options;
     vs_equilibrium_result equilibrium;
 } vs_linear;
+
+#define VS_LINEAR_KINK_NEAR 1e-5 /* m */
 
 /* Linearise vehicle v (see above). Fails on an invalid vehicle, an
  * equilibrium that does not converge, or a wheel off the ground at

@@ -2,7 +2,7 @@
  *
  *   core.linear.linearise(vehicle [, { equilibrium =, wheel_equation =, damping = }]) -> lin
  *   lin:matrices() -> { a =, b_height =, b_rate =, c =, d_height =, d_rate = (row tables),
- *                       states =, outputs =, y0 =, contact_x = }
+ *                       states =, outputs =, y0 =, contact_x =, kinks = { "..." } }
  *   lin:modes() -> oscillatory, overdamped (lists of { re, im, frequency, damped_frequency,
  *                  damping, dominant (1-based DOF), shape = {...}, phase = {...} } by DOF)
  *   lin:dofs() -> { "cg.z", "pitch.angle", "wheel1.z", ... }
@@ -100,6 +100,12 @@ static int lin_matrices(lua_State *L)
     lua_setfield(L, -2, "y0");
     vs_lua_push_array(L, lin->contact_x, (size_t)na);
     lua_setfield(L, -2, "contact_x");
+    lua_createtable(L, lin->n_kinks, 0);
+    for (int k = 0; k < lin->n_kinks; k++) {
+        lua_pushstring(L, lin->kinks[k]);
+        lua_rawseti(L, -2, k + 1);
+    }
+    lua_setfield(L, -2, "kinks");
     return 1;
 }
 

@@ -105,15 +105,24 @@ static int textbook_eigenvalues(const vs_vehicle *v, double k, double c, const d
     return m;
 }
 
-/* progressive: springs of 200 / 300 / 500 kN/m stages (knees at -0.2 and -0.3 m)
+/* progressive 1: springs of 200 / 300 / 500 kN/m stages (knees at -0.2 and -0.3 m)
  * whose static deflections (-0.246 m front, -0.214 m rear) lie in the 300 kN/m stage:
- * the tangent slope there is the textbook's k. */
+ * the tangent slope there is the textbook's k. progressive 2: bump stops of 1 MN/m in
+ * compression, none in extension, just touching at equilibrium (initial deflection 0,
+ * bump stops reset): a kink at the equilibrium, so the mean, 0.5 MN/m, adds to k. */
 static void check_modes(double c3, double c4, vs_linear_damping d, const char *label, int progressive)
 {
-    const double k = progressive ? 3.0e5 : 2.0e5, ct = 1500;
+    const double k = progressive == 1 ? 3.0e5 : progressive == 2 ? 7.0e5 : 2.0e5, ct = 1500;
     double kt[2];
     vs_vehicle v = half_car(2.0e5, c3, c4, ct, kt);
-    if (progressive)
+    if (progressive == 2)
+        for (int i = 0; i < 2; i++) {
+            double x[6] = {-0.3, -0.2, -0.1, 0.1, 0.2, 0.3}, c[6] = {1e6, 1e6, 1e6, 0, 0, 0};
+            vs_error err;
+            CHECK(vs_charac_init(&v.axle[i].bumpstop.ch, x, c, "bump stop", &err) == VS_OK);
+            v.axle[i].bumpstop.initial = 0;
+        }
+    if (progressive == 1)
         for (int i = 0; i < 2; i++) {
             double x[6] = {-0.5, -0.3, -0.2, 0.1, 0.2, 0.3}, c[6] = {5e5, 3e5, 2e5, 2e5, 2e5, 2e5};
             vs_error err;
@@ -133,6 +142,11 @@ static void check_modes(double c3, double c4, vs_linear_damping d, const char *l
     CHECK(vs_linearise(&v, &o, &lin, &err) == VS_OK);
     for (int j = 0; j < lin.n_dof; j++) /* the prescribed position, as intended */
         CHECK_NEAR(lin.equilibrium.q[j], 0.0, 1e-9);
+    CHECK(lin.n_kinks == (progressive == 2 ? 2 : 0)); /* the touching bump stops, said */
+    for (int j = 0; j < lin.n_kinks; j++) {
+        printf("%s: %s\n", label, lin.kinks[j]);
+        CHECK_CONTAINS(lin.kinks[j], "bumpstop");
+    }
     vs_mode osc[VS_LINEAR_MAX_STATES], real[VS_LINEAR_MAX_STATES];
     int n_osc, n_real;
     CHECK(vs_linear_modes(&lin, osc, &n_osc, real, &n_real, &err) == VS_OK);
@@ -423,6 +437,7 @@ int main(void)
     check_modes(4000, 12000, VS_LINEAR_COMPRESSION, "compression slope", 0);
     check_modes(4000, 12000, VS_LINEAR_REBOUND, "rebound slope", 0);
     check_modes(8000, 8000, VS_LINEAR_MEAN, "progressive spring", 1);
+    check_modes(8000, 8000, VS_LINEAR_MEAN, "touching bump stop", 2);
     check_errors();
     check_spectral_rms();
     vs_vehicle v;

@@ -11,6 +11,7 @@ T.eq(#lin.a, 8, "8 states")
 T.eq(lin.states[1], "cg.z", "state names")
 T.eq(lin.inputs[3], "road1.rate", "input names")
 T.eq(#lin.b_height[1], 2, "one road input per wheel")
+T.eq(#lin.kinks, 0, "the demo's springs, bump stops and tyres sit on no break point")
 -- the kinematic rows of A: q̇ = q̇
 for r = 1, 4 do for c = 1, 8 do T.near(lin.a[r][c], c == r + 4 and 1 or 0, 1e-9, "A kinematic rows") end end
 
