@@ -11,8 +11,8 @@
 --   run:vdv4h(target [, w])          eVDV over 4 h;  run:evdv = run:vdv
 --   run:spectrum(target [, w])       the vs.ride_spectrum result
 -- Anything else (run:criterion, run:channel, ...) is refused: it needs a simulation.
--- study.lua's hooks: M.scenario (parse_scenarios), M.simulate_many (M.evaluate) and
--- M.skip (Best:compare, which simulates).
+-- study.lua's hooks: M.scenario (parse_scenarios), M.simulate_many (M.evaluate),
+-- M.run (one scenario's run, either kind) and M.skip (Best:compare, which simulates).
 local linear = require "vehsim.linear"
 
 local M = {}
@@ -140,7 +140,13 @@ function M.simulate_many(jobs)
   return runs, errors
 end
 
--- Scenarios that Best:compare cannot simulate.
+-- The run of vehicle v in a study's scenario s: simulated, or spectral.
+function M.run(v, s)
+  if s.spectral then return spectral_run(v, s.route, s.options) end
+  return package.loaded.vehsim.simulate(v, s.route, s.options)
+end
+
+-- Scenarios that Best:compare cannot simulate (no Table 4.3 report for them).
 function M.skip(s) return s.spectral == true end
 
 return M

@@ -49,6 +49,10 @@ T.rel(sf, math.sqrt(eq.axles[1].spring_force ^ 2 + sigma ^ 2), 1e-9, "rms = sqrt
 T.rel(runs[1]:vdv "mp1", vs.ride_spectrum(v, { speed = 40, road = "C", output = "mp1.az" }).vdv_estimate, 1e-12,
       "a point's name is its Wb-weighted acceleration")
 T.raises(function() runs[1]:criterion(1) end, "needs a simulation", "no criteria on spectral runs")
+T.rel(study.run(v, scen):vdv4h "cg", runs[1]:vdv4h "cg", 1e-12, "study.run: the same spectral run")
+local sim_scen = { route = bump, options = { speed = 20, t_end = 3 } }
+T.eq(study.run(v, sim_scen):vdv4h "cg", vs.simulate(v, bump, { speed = 20, t_end = 3 }):vdv4h "cg",
+     "study.run: a simulated scenario is simulated")
 
 -- an optimisation on a spectral objective alone (no simulation at all)
 local best = vs.optimise{ vehicle = v, scenarios = spectral, output = dir .. "/opt", progress = false,
