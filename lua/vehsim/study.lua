@@ -51,6 +51,7 @@ local legacy = require "vehsim.legacy"
 local minimize = require "vehsim.minimize"
 local constraint = require "vehsim.constraint"
 local simulation = require "vehsim.simulation"
+local spectral = require "vehsim.linear_study" -- spectral scenarios (no simulation)
 local util = require "vehsim.util"
 
 -- the `vs` namespace, looked up when a study runs (it is being built while
@@ -138,6 +139,7 @@ local function parse_scenarios(spec, study)
   for k, s in ipairs(spec) do
     local where = string.format("scenarios[%d]", k)
     if type(s) ~= "table" then fail("%s must be a table", where) end
+    if s.spectral then list[k] = spectral.scenario(s, where, study, fail, names); goto next end -- linear_study.lua
     check_fields(s, set { "route", "speed", "weight", "name", "options" }, where)
     local route = s.route
     local route_name = type(route) == "string" and route or nil
@@ -158,6 +160,7 @@ local function parse_scenarios(spec, study)
     names[name] = true
     list[k] = { name = name, route = route, route_name = route_name, speed = s.speed, weight = weight,
                 options = opts }
+    ::next::
   end
   return list
 end
@@ -232,7 +235,7 @@ function M.evaluate(ctx, points)
     local w = vehicle_at(ctx, x)
     for _, s in ipairs(scenarios) do jobs[#jobs + 1] = { w, s.route, s.options } end
   end
-  local runs, errors = V().simulate_many(jobs)
+  local runs, errors = spectral.simulate_many(jobs) -- simulated, or spectral (linear_study.lua)
   local results = {}
   for t, x in ipairs(points) do
     local base = (t - 1) * #scenarios
@@ -681,13 +684,15 @@ end
 function M.Best:compare(baseline_vehicle)
   local out, runs_a, runs_b = {}, {}, {}
   for k, s in ipairs(self.scenarios) do
-    runs_a[k] = V().simulate(baseline_vehicle, s.route, s.options)
-    runs_b[k] = V().simulate(self.vehicle, s.route, s.options)
+    runs_a[k] = spectral.run(baseline_vehicle, s) -- simulated, or spectral
+    runs_b[k] = spectral.run(self.vehicle, s)
     runs_a[s.name], runs_b[s.name] = runs_a[k], runs_b[k]
-    out[k] = V().report.compare(runs_a[k], runs_b[k], { titles = { "baseline", "optimum" } })
+    -- a spectral scenario has no Table 4.3 report: false, and no files
+    out[k] = not spectral.skip(s) and V().report.compare(runs_a[k], runs_b[k], { titles = { "baseline", "optimum" } })
   end
   local text, csv = study_rows(self, runs_a, runs_b)
   for k, c in ipairs(out) do
+    if not c then goto next end
     local base = string.format("%s/compare_%d", self.output, k)
     c:write(base)
     -- the study's rows before the thesis's table, in both files
@@ -700,6 +705,7 @@ function M.Best:compare(baseline_vehicle)
     f:close()
     files.write(base .. ".txt", function(w) w:write(table.concat(text, "\n"), "\n\n", table_text) end)
     c.study = text
+    ::next::
   end
   return out
 end

@@ -44,7 +44,8 @@ int luaopen_vehsim_core(lua_State *L)
                  {"comfort", vs_lua_open_comfort},       {"spectrum", vs_lua_open_spectrum},
                  {"optim", vs_lua_open_optim},           {"tyre", vs_lua_open_tyre},
                  {"gnuplot", vs_lua_open_gnuplot},       {"files", vs_lua_open_files},
-                 {"checkpoint", vs_lua_open_checkpoint}, {"lock", vs_lua_open_lock}};
+                 {"checkpoint", vs_lua_open_checkpoint}, {"lock", vs_lua_open_lock},
+                 {"linear", vs_lua_open_linear}};
 
     for (size_t i = 0; i < sizeof parts / sizeof *parts; i++) {
         parts[i].open(L);

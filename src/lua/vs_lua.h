@@ -124,6 +124,8 @@ int vs_lua_open_files(lua_State *L);
  * directory locks (l_lock.c): core.lock.acquire. */
 int vs_lua_open_checkpoint(lua_State *L);
 int vs_lua_open_lock(lua_State *L);
+/* The linearised vehicle (l_linear.c): core.linear.linearise, lin:modes, ... */
+int vs_lua_open_linear(lua_State *L);
 
 /* The C module "vehsim.core". */
 int luaopen_vehsim_core(lua_State *L);
