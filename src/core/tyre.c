@@ -14,6 +14,7 @@
 #include "tyre.h"
 
 #include <math.h>
+#include <string.h>
 
 #define PI 3.14159265358979323846
 
@@ -32,6 +33,7 @@ static int road_at(const vs_route *route, vs_route_cursor *cursor, double x, dou
 static void set_airborne(vs_tyre_contact *out)
 {
     out->airborne = 1;
+    out->depth = 0;
     out->deflection = 0;
     out->rate = 0;
     out->phi = 0;
@@ -53,6 +55,7 @@ void vs_tyre_point(const vs_route *route, vs_route_cursor *cursor, double r, dou
         return;
     }
     out->airborne = 0;
+    out->depth = -defl;
     out->deflection = defl;
     out->rate = vy - slope * vx; /* exact: the road point moves with the wheel */
     out->phi = 0;
@@ -65,8 +68,15 @@ double vs_tyre_flat_area(double r, double d)
 {
     if (d <= 0)
         return 0;
-    double c = r - d;
-    return r * r * acos(c / r) - c * sqrt(fmax(0.0, 2 * r * d - d * d));
+    double c = r - d, w = sqrt(fmax(0.0, d * (2 * r - d)));
+    return r * r * atan2(w, c) - c * w; /* atan2: well conditioned at small d */
+}
+
+double vs_tyre_area_factor(double r, double deflection, double depth)
+{
+    if (!(depth > 0) || !(deflection < 0))
+        return 1.0;
+    return vs_tyre_flat_area(r, -deflection) / vs_tyre_flat_area(r, depth);
 }
 
 /* 4-point Gauss-Legendre nodes and weights on [-1, 1], ascending. */
@@ -76,7 +86,7 @@ static const double gauss_w[4] = {0.3478548451374538, 0.6521451548625461, 0.6521
                                   0.3478548451374538};
 
 #define MAX_SAMPLES 512 /* sample directions over the lower half circle */
-#define MAX_KNOTS 1024  /* knots inside the circle that are remembered */
+#define MAX_POINTS 8192 /* road samples (knots, extrema) under the tyre that are used */
 
 /* One evaluation of the sector model: the circle and what is known of the
  * road under it. Angles α run over the lower half, −π < α < 0; the circle
@@ -86,8 +96,12 @@ typedef struct {
     const vs_route *route;
     vs_route_cursor *cursor;
     double r, wx, wy;
-    /* accumulated over the contact arcs */
+    double h0; /* road height under the centre: the quadrature integrates h − h0 only */
+    /* accumulated over the contact arcs: the quadrature's part (h − h0) */
     double area, dx, dy;
+    /* the closed-form part (circle against the level h0) and the arc sums
+     * behind the gradients (see arc_closed_form) */
+    double c_area, c_dx, c_dy, len, dadx, cc, ss, sc;
     double near_dist2, near_x, near_y; /* road point nearest the centre so far */
 } sector;
 
@@ -161,47 +175,99 @@ static double min_clearance(const sector *c, double a, double b, double *at)
     return fmin(f1, f2);
 }
 
-/* One Gauss node at angle (cos ca, sin sa), weight w (in α): the road's
- * cross-section inside the circle, ∫ (h(x) − y_circle(x)) dx with
- * dx = −r sin α dα, and its first moments for the centroid direction D. */
-static void add_node(sector *c, double ca, double sa, double w)
+/* The road's part of the cross-section over [xa, xb] inside one knot
+ * interval i of the spline, measured from the level h0 of the road under the
+ * centre: ∫ (h − h0) dx and its first moments ∫ u (h − h0) dx and
+ * ∫ ½ (h − h0)(h + h0 − 2 wy) dx. The integrands are polynomials of degree
+ * 3, 4 and 6 there, so 4-point Gauss-Legendre (exact to degree 7) gives them
+ * to rounding, whatever the road's shape; on level road they are zero. The
+ * circle's part against the level h0 is closed form (arc_closed_form). */
+static void integrate_cubic(sector *c, size_t i, double xa, double xb)
 {
-    double x = c->wx + c->r * ca, ylow = c->wy + c->r * sa, h = road_height(c, x);
-    double depth = h - ylow;
-    if (depth <= 0)
-        return;
-    double dxw = -c->r * sa * w;
-    double gx = x - c->wx, gy = h - c->wy, ly = ylow - c->wy;
-    c->area += depth * dxw;
-    c->dx += gx * depth * dxw;
-    c->dy += 0.5 * (gy * gy - ly * ly) * dxw;
-    double d2 = gx * gx + gy * gy;
-    if (d2 < c->near_dist2) {
-        c->near_dist2 = d2;
-        c->near_x = x;
-        c->near_y = h;
-    }
-}
-
-/* Gauss over the piece [a, b] of angles (arbitrary ends: one sincos for the
- * middle and two for the half-width offsets). */
-static void integrate_piece(sector *c, double a, double b)
-{
-    double mid = 0.5 * (a + b), half = 0.5 * (b - a);
-    double cm = cos(mid), sm = sin(mid);
+    const vs_route *rt = c->route;
+    double x0 = rt->x[i], h = rt->x[i + 1] - x0, y0 = rt->y[i], y1 = rt->y[i + 1];
+    double m0 = rt->m[i], m1 = rt->m[i + 1], h6 = h * h / 6.0;
+    double mid = 0.5 * (xa + xb), half = 0.5 * (xb - xa);
     for (int k = 0; k < 4; k++) {
-        double ct = cos(half * gauss_t[k]), st = sin(half * gauss_t[k]);
-        add_node(c, cm * ct - sm * st, sm * ct + cm * st, gauss_w[k] * half);
+        double x = mid + half * gauss_t[k], w = half * gauss_w[k];
+        double b = (x - x0) / h, a = 1.0 - b;
+        double y = a * y0 + b * y1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * h6;
+        double e = (y - c->h0) * w, u = x - c->wx;
+        c->area += e;
+        c->dx += u * e;
+        c->dy += 0.5 * e * (y + c->h0 - 2 * c->wy);
+        double gy = y - c->wy, d2 = u * u + gy * gy;
+        if (d2 < c->near_dist2) {
+            c->near_dist2 = d2;
+            c->near_x = x;
+            c->near_y = y;
+        }
     }
 }
 
-/* Gauss over the whole sample interval starting at (cj, sj) = (cos, sin)
- * of its first angle: the node rotations are constants. */
-static void integrate_full(sector *c, double cj, double sj, const double (*rot)[2], double half)
+/* The same over [xa, xb] where the road is level at height y (its
+ * continuation beyond either end). */
+static void integrate_level(sector *c, double y, double xa, double xb)
 {
-    for (int k = 0; k < 4; k++)
-        add_node(c, cj * rot[k][0] - sj * rot[k][1], sj * rot[k][0] + cj * rot[k][1],
-                 gauss_w[k] * half);
+    double e = y - c->h0, ua = xa - c->wx, ub = xb - c->wx;
+    c->area += e * (xb - xa);
+    c->dx += 0.5 * e * (ub * ub - ua * ua);
+    c->dy += 0.5 * e * (y + c->h0 - 2 * c->wy) * (xb - xa);
+}
+
+/* The road's part over one contact arc [xa, xb], piece by piece. */
+static void integrate_arc(sector *c, double xa, double xb)
+{
+    const vs_route *rt = c->route;
+    if (!rt)
+        return; /* level road at 0 = h0: nothing */
+    const size_t n = rt->n;
+    double x = xa;
+    if (x < rt->x[0]) {
+        double e = fmin(xb, rt->x[0]);
+        integrate_level(c, rt->y[0], x, e);
+        x = e;
+    }
+    if (x < xb && x < rt->x[n - 1]) {
+        for (size_t i = vs_route_index(rt, c->cursor, x); x < xb && i + 1 < n; i++) {
+            double q = fmin(xb, rt->x[i + 1]);
+            if (q > x)
+                integrate_cubic(c, i, x, q);
+            x = q;
+        }
+    }
+    if (x < xb)
+        integrate_level(c, rt->y[n - 1], x, xb);
+}
+
+/* The closed-form part of one contact arc between the edges ua < ub (circle
+ * abscissas relative to the centre, angles α = −acos(u/r)): the area between
+ * the level h0 and the circle, ∫ (h0 − y_c) dx, its moments, and the arc
+ * integrals that give the gradients of the area and moments with respect to
+ * the centre (transport over the moving circle arc, normal (cos α, sin α)):
+ *   ∂a/∂wx = r Σ(sin αb − sin αa),  ∂a/∂wy = −Σ(ub − ua) (the contact length),
+ *   ∂D/∂w  = −a·I + r² ∫ (cos α, sin α)(cos α, sin α)ᵀ dα.
+ * Angle differences come from asin(u/r) = α + π/2, accurate for the short
+ * arcs of small deflections where two acos near π/2 would cancel. */
+static void arc_closed_form(sector *c, double ua, double ub)
+{
+    const double r = c->r, r2 = r * r, k = c->h0 - c->wy;
+    ua = fmax(-r, fmin(r, ua));
+    ub = fmax(-r, fmin(r, ub));
+    double qa = sqrt((r - ua) * (r + ua)), qb = sqrt((r - ub) * (r + ub)); /* −r sin α */
+    double span = asin(ub / r) - asin(ua / r);                              /* αb − αa */
+    /* ∫ (k + √(r² − u²)) du = k u + (u √(r² − u²) + r² asin(u/r)) / 2 */
+    c->c_area += k * (ub - ua) + 0.5 * (ub * qb - ua * qa + r2 * span);
+    c->c_dx += 0.5 * k * (ub - ua) * (ub + ua) - (qb * qb * qb - qa * qa * qa) / 3.0;
+    c->c_dy += 0.5 * ((k * k - r2) * (ub - ua) + (ub * ub * ub - ua * ua * ua) / 3.0);
+    c->len += ub - ua;
+    c->dadx += qa - qb;
+    /* ∫cos² = α/2 + sin2α/4, ∫sin² = α/2 − sin2α/4, ∫sin cos = sin²α/2, with
+     * cos α = u/r, sin α = −q/r */
+    double s2 = 0.5 * (ub * qb - ua * qa) / r2 * -1.0;
+    c->cc += 0.5 * span + s2;
+    c->ss += 0.5 * span - s2;
+    c->sc += 0.5 * (qb * qb - qa * qa) / r2;
 }
 
 /* Newton on the road abscissa for a stationary distance to the centre,
@@ -228,45 +294,147 @@ static void polish(sector *c, double x)
     }
 }
 
-void vs_tyre_sector(const vs_route *route, vs_route_cursor *cursor, double r, int n_spokes,
-                    double wx, double wy, double vx, double vy, vs_tyre_contact *out)
+double vs_tyre_flat_depth(double r, double a)
+{
+    if (!(a > 0))
+        return 0;
+    if (a >= PI * r * r)
+        return 2 * r;
+    /* a ≈ (4/3)√(2r)·d^(3/2) for small d: a guess from the left; a_flat is
+     * increasing, with derivative the chord 2√(2rd − d²), so Newton then
+     * converges from the right after one step */
+    double d = fmin(2 * r, pow(0.75 * a / sqrt(2 * r), 2.0 / 3.0));
+    for (int it = 0; it < 40; it++) {
+        double chord = 2 * sqrt(fmax(0.0, d * (2 * r - d)));
+        if (!(chord > 0))
+            break;
+        double step = (vs_tyre_flat_area(r, d) - a) / chord;
+        double next = fmin(2 * r, fmax(0.5 * d, d - step));
+        if (fabs(next - d) <= 1e-15 * r) {
+            d = next;
+            break;
+        }
+        d = next;
+    }
+    return d;
+}
+
+/* The contact's area, moments and equivalent deflection, with gradients,
+ * from the closed-form and quadrature sums. */
+static void geometry_from_sums(const sector *c, vs_tyre_geometry *g)
+{
+    const double r2 = c->r * c->r;
+    double a = c->area + c->c_area;
+    double mx = c->dx + c->c_dx, my = c->dy + c->c_dy;
+    if (!(a > 0) || !(hypot(mx, my) > 0))
+        return;
+    g->contact = 1;
+    g->area = a;
+    g->grad_area[0] = c->dadx;
+    g->grad_area[1] = -c->len;
+    g->moment[0] = mx;
+    g->moment[1] = my;
+    g->grad_moment[0][0] = -a + r2 * c->cc;
+    g->grad_moment[0][1] = r2 * c->sc;
+    g->grad_moment[1][0] = r2 * c->sc;
+    g->grad_moment[1][1] = -a + r2 * c->ss;
+    /* d_eq = a_flat⁻¹(a): the flat-ground depth that cuts the same area; it
+     * grows with the area at the rate 1 / chord(d_eq) */
+    double d = vs_tyre_flat_depth(c->r, a);
+    double chord = 2 * sqrt(fmax(0.0, d * (2 * c->r - d)));
+    g->depth_eq = d;
+    if (chord > 0) {
+        g->grad_eq[0] = g->grad_area[0] / chord;
+        g->grad_eq[1] = g->grad_area[1] / chord;
+    }
+}
+
+void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, double r,
+                             int n_spokes, double wx, double wy, vs_tyre_geometry *g)
 {
     double h0, slope0;
-    out->off_profile = road_at(route, cursor, wx, &h0, &slope0);
-    out->road_height = h0;
-    out->road_slope = slope0;
-    sector c = {route, cursor, r, wx, wy, 0, 0, 0, INFINITY, 0, 0};
+    memset(g, 0, sizeof *g);
+    g->off_profile = road_at(route, cursor, wx, &h0, &slope0);
+    g->road_height = h0;
+    g->road_slope = slope0;
+    sector c = {route, cursor, r, wx, wy, h0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, INFINITY, 0, 0};
 
     /* One pass over the knots under the tyre: an upper bound of the road
      * there (knots plus the cubic's rise above its chord, max|y''|·h²/8),
-     * the knots inside the circle, and the nearest knot. */
+     * the nearest knot inside the circle, and the road's own sample points:
+     * every knot under the circle and the interior extrema of every cubic
+     * piece that can reach the circle. With those among the samples the
+     * clearance between two neighbouring samples changes sign at most once
+     * in all but contrived cases, so a contact arc, or a gap between two
+     * arcs (the ground and a step's corner), is found as soon as it opens,
+     * and the arcs change continuously as the tyre rolls. */
     double hmax = route ? -INFINITY : 0.0, knot_x = NAN, knot_d2 = INFINITY;
-    size_t inside[MAX_KNOTS];
-    int n_inside = 0;
+    static _Thread_local double px[MAX_POINTS], pf[MAX_POINTS];
+    int n_points = 0;
     if (route) {
         const size_t n = route->n;
         if (wx - r < route->x[0])
             hmax = route->y[0];
         if (wx + r > route->x[n - 1] && route->y[n - 1] > hmax)
             hmax = route->y[n - 1];
-        for (size_t i = vs_route_index(route, cursor, wx - r); i < n && route->x[i] <= wx + r; i++) {
+        size_t i0 = vs_route_index(route, cursor, wx - r);
+        for (size_t i = i0; i < n && route->x[i] <= wx + r; i++)
             if (route->top[i] > hmax)
                 hmax = route->top[i];
+        if (i0 > 0 && route->top[i0 - 1] > hmax && route->x[i0] > wx - r)
+            hmax = route->top[i0 - 1];
+        for (size_t i = i0; i < n && route->x[i] < wx + r && n_points < MAX_POINTS - 2; i++) {
             double kx = route->x[i] - wx, ky = route->y[i] - wy, d2 = kx * kx + ky * ky;
-            if (ky < 0 && d2 < r * r) {
-                if (n_inside < MAX_KNOTS)
-                    inside[n_inside++] = i;
-                if (d2 < knot_d2) {
+            if (kx > -r) {
+                px[n_points] = route->x[i];
+                pf[n_points++] = -sqrt((r - kx) * (r + kx)) - ky;
+                if (ky < 0 && d2 < r * r && d2 < knot_d2) {
                     knot_d2 = d2;
                     knot_x = route->x[i];
                 }
             }
+            if (i + 1 >= n)
+                break;
+            /* the piece's extrema, where it may reach the circle: the
+             * circle's lowest point over the piece below the piece's bound */
+            double xl = route->x[i], xr = route->x[i + 1];
+            double near = wx < xl ? xl : (wx > xr ? xr : wx), un = near - wx;
+            if (fabs(un) >= r || wy - sqrt((r - un) * (r + un)) >= route->top[i])
+                continue;
+            double h = xr - xl, y0 = route->y[i], y1 = route->y[i + 1];
+            double m0 = route->m[i], m1 = route->m[i + 1];
+            /* S'(b) = A b² + B b + C on b = (x − xl)/h */
+            double qa = 0.5 * h * (m1 - m0), qb = h * m0, qc = (y1 - y0) / h - h * (m1 + 2 * m0) / 6;
+            double roots[2];
+            int nr = 0;
+            if (fabs(qa) > 1e-300) {
+                double disc = qb * qb - 4 * qa * qc;
+                if (disc > 0) {
+                    double sq = sqrt(disc), q = -0.5 * (qb + (qb >= 0 ? sq : -sq));
+                    roots[nr++] = q / qa;
+                    if (q != 0)
+                        roots[nr++] = qc / q;
+                    if (nr == 2 && roots[0] > roots[1]) {
+                        double t = roots[0];
+                        roots[0] = roots[1];
+                        roots[1] = t;
+                    }
+                }
+            } else if (fabs(qb) > 1e-300) {
+                roots[nr++] = -qc / qb;
+            }
+            for (int k = 0; k < nr; k++) {
+                double bb = roots[k], aa = 1 - bb, x = xl + bb * h, u = x - wx;
+                if (!(bb > 0 && bb < 1) || fabs(u) >= r)
+                    continue;
+                double y = aa * y0 + bb * y1 + ((aa * aa * aa - aa) * m0 + (bb * bb * bb - bb) * m1) * h * h / 6;
+                px[n_points] = x;
+                pf[n_points++] = wy - sqrt((r - u) * (r + u)) - y;
+            }
         }
     }
-    if (wy - r >= hmax) { /* nothing under the tyre reaches its circle */
-        set_airborne(out);
+    if (wy - r >= hmax) /* nothing under the tyre reaches its circle */
         return;
-    }
 
     /* Sample directions: the spokes (one straight down, 2π/N apart) and the
      * directions midway, α_j = −π + j·step, j = 1..n; j = 0 and n+1 are the
@@ -293,47 +461,23 @@ void vs_tyre_sector(const vs_route *route, vs_route_cursor *cursor, double r, in
         fs[j] = (j == 0 || j == n_samples + 1 || y >= hmax) ? 1.0 : y - road_height(&c, xs[j]);
     }
 
-    /* A knot inside the circle between two samples that both clear the road
-     * marks contact the samples missed (a step's corner): it becomes an extra
-     * sample there, so an arc is found as soon as a knot enters the circle,
-     * with next to no area. */
-    double extra_x[MAX_SAMPLES], extra_f[MAX_SAMPLES];
-    for (int j = 0; j <= n_samples; j++)
-        extra_f[j] = 0;
-    for (int k = 0; k < n_inside; k++) {
-        double kx = route->x[inside[k]];
-        double alpha = -acos(fmax(-1.0, fmin(1.0, (kx - wx) / r)));
-        int j = (int)floor((alpha + PI) / step);
-        if (j < 0 || j > n_samples || fs[j] < 0 || fs[j + 1] < 0)
-            continue;
-        double f = clearance_x(&c, kx);
-        if (f < extra_f[j]) {
-            extra_f[j] = f;
-            extra_x[j] = kx;
-        }
-    }
-    /* the regular and extra samples merged, in order: abscissa, clearance */
-    double mx[2 * MAX_SAMPLES], mf[2 * MAX_SAMPLES];
+    /* the spoke and road samples merged in order of abscissa */
+    static _Thread_local double mx[MAX_POINTS + MAX_SAMPLES], mf[MAX_POINTS + MAX_SAMPLES];
     int m = 0;
-    for (int j = 0; j <= n_samples + 1; j++) {
-        mx[m] = xs[j];
-        mf[m++] = fs[j];
-        if (j <= n_samples && extra_f[j] < 0) {
-            mx[m] = extra_x[j];
-            mf[m++] = extra_f[j];
+    for (int j = 0, k = 0; j <= n_samples + 1 || k < n_points;) {
+        if (k >= n_points || (j <= n_samples + 1 && xs[j] <= px[k])) {
+            mx[m] = xs[j];
+            mf[m++] = fs[j++];
+        } else {
+            mx[m] = px[k];
+            mf[m++] = pf[k++];
         }
     }
 
     /* Contact arcs: runs of negative clearance, with exact edges; an arc can
      * also hide between two positive samples (a positive local minimum,
-     * refined). Each arc is integrated in pieces cut at the fixed sample
-     * angles, so that an edge crossing a cut only starts a piece of zero
-     * width and the sums change continuously as the tyre rolls. */
-    double rot[4][2], half = 0.5 * step;
-    for (int k = 0; k < 4; k++) {
-        rot[k][0] = cos(half * (1 + gauss_t[k]));
-        rot[k][1] = sin(half * (1 + gauss_t[k]));
-    }
+     * refined). Each is integrated exactly (integrate_arc, arc_closed_form),
+     * so the sums change continuously as the tyre rolls. */
     for (int q = 1; q < m - 1; q++) {
         double xa, xb;
         if (mf[q] < 0 && mf[q - 1] >= 0) {
@@ -351,54 +495,53 @@ void vs_tyre_sector(const vs_route *route, vs_route_cursor *cursor, double r, in
         } else {
             continue;
         }
-        double aa = -acos(fmax(-1.0, fmin(1.0, (xa - wx) / r)));
-        double ab = -acos(fmax(-1.0, fmin(1.0, (xb - wx) / r)));
-        /* the sample intervals holding the two edges */
-        int ja = (int)floor((aa + PI) / step), jb = (int)floor((ab + PI) / step);
-        ja = ja < 0 ? 0 : (ja > n_samples ? n_samples : ja);
-        jb = jb < ja ? ja : (jb > n_samples ? n_samples : jb);
-        if (ja == jb) {
-            integrate_piece(&c, aa, ab);
-            continue;
-        }
-        integrate_piece(&c, aa, -PI + (ja + 1) * step);
-        for (int j = ja + 1; j < jb; j++)
-            integrate_full(&c, cs[j], ss[j], rot, half);
-        integrate_piece(&c, -PI + jb * step, ab);
+        arc_closed_form(&c, xa - wx, xb - wx);
+        integrate_arc(&c, xa, xb);
     }
 
-    double dn = sqrt(c.dx * c.dx + c.dy * c.dy);
-    if (!(c.area > 0) || !(dn > 0)) {
+    geometry_from_sums(&c, g);
+    if (!g->contact)
+        return;
+    /* the deepest penetration: r less the distance to the nearest road point
+     * (the nearest of the quadrature's and the knots' points, each polished
+     * by Newton); it moves towards the centre as n̂ (the unit vector to it) */
+    polish(&c, c.near_x);
+    if (knot_d2 < r * r)
+        polish(&c, knot_x);
+    double dist = sqrt(c.near_dist2);
+    if (dist < r && dist > 0) {
+        g->depth_max = r - dist;
+        g->grad_max[0] = (c.near_x - wx) / dist;
+        g->grad_max[1] = (c.near_y - wy) / dist;
+    }
+}
+
+void vs_tyre_sector(const vs_route *route, vs_route_cursor *cursor, double r, int n_spokes,
+                    double wx, double wy, double vx, double vy, vs_tyre_contact *out)
+{
+    vs_tyre_geometry g;
+    vs_tyre_sector_geometry(route, cursor, r, n_spokes, wx, wy, &g);
+    vs_tyre_contact_from_geometry(&g, vx, vy, out);
+}
+
+void vs_tyre_contact_from_geometry(const vs_tyre_geometry *g, double vx, double vy,
+                                   vs_tyre_contact *out)
+{
+    out->off_profile = g->off_profile;
+    out->road_height = g->road_height;
+    out->road_slope = g->road_slope;
+    out->depth = g->depth_max;
+    if (!g->contact) {
         set_airborne(out);
         return;
     }
     out->airborne = 0;
+    out->deflection = -g->depth_eq;
+    out->rate = -(g->grad_eq[0] * vx + g->grad_eq[1] * vy);
     /* the ground pushes along −D; φ from the upward vertical, + leaning back */
-    out->sin_phi = c.dx / dn;
-    out->cos_phi = -c.dy / dn;
+    double dn = hypot(g->moment[0], g->moment[1]);
+    out->sin_phi = g->moment[0] / dn;
+    out->cos_phi = -g->moment[1] / dn;
     out->phi = atan2(out->sin_phi, out->cos_phi);
-    /* Resultant deflection: how deep the road reaches into the circle, r less
-     * the distance from the centre to the nearest road point (the nearest of
-     * the quadrature's and the knots' points, each polished by Newton). On
-     * flat ground that is the point follower's deflection exactly; on one
-     * convex obstacle it is the depth where D points; and unlike a single ray
-     * along D it stays continuous when the contact splits into two arcs or
-     * two arcs merge (a tyre on the ground touching a bump ahead). Its rate
-     * follows by the envelope theorem: δ̇ = −n̂·v with n̂ the unit vector to
-     * the nearest point — exact within RK4's stages; on flat ground the
-     * point follower's q̇. */
-    double node_x = c.near_x;
-    polish(&c, node_x);
-    if (knot_d2 < r * r)
-        polish(&c, knot_x);
-    double dist = sqrt(c.near_dist2);
-    out->deflection = dist - r;
-    if (out->deflection > 0) {
-        set_airborne(out);
-        return;
-    }
-    double nx = (c.near_x - wx) / dist, ny = (c.near_y - wy) / dist;
-    out->rate = -(nx * vx + ny * vy);
-    double flat = vs_tyre_flat_area(r, -out->deflection);
-    out->area = flat > 1e-15 ? c.area / flat : 1.0;
+    out->area = 1.0; /* the area is in the equivalent deflection (tyre.h) */
 }

@@ -18,7 +18,10 @@ typedef struct vs_tyre_contact {
     double rate;        /* δ̇^w, consistent with the state (no finite differences)     */
     double phi;         /* angle of the ground force from the upward vertical, + back */
     double sin_phi, cos_phi;
-    double area;        /* A: deflected area / flat-ground area at the same deflection */
+    double area;        /* A, the factor on the force: 1 (the sector model's area is
+                           in its equivalent deflection)                             */
+    double depth;       /* deepest penetration of the road into the circle (>= 0),
+                           behind the area_factor channel (vs_tyre_area_factor)     */
     double road_height, road_slope; /* under the wheel centre                          */
     int airborne;
     int off_profile;    /* -1 before the road's start, +1 past its end, 0 on it         */
@@ -29,11 +32,50 @@ typedef struct vs_tyre_contact {
 void vs_tyre_point(const vs_route *route, vs_route_cursor *cursor, double r, double wx,
                    double wy, double vx, double vy, vs_tyre_contact *out);
 
-/* Sector model (SECTOR_TYRE.md) with n_spokes sample directions. */
+/* Sector model, exact evaluation (every call finds the contact arcs anew),
+ * with n_spokes sample directions. The deflection is the equivalent
+ * deflection δ^w = −d_eq, d_eq = a_flat⁻¹(a): the depth of flat ground that
+ * cuts the same area a from the tyre's circle as the road does. It is
+ * continuous in the wheel's position however the contact regions appear,
+ * merge or split, because the area is; its rate follows from the area's
+ * exact gradient, δ̇^w = −(∇a·v)/chord(d_eq). The force acts along −D, D the
+ * first moment of the deflected area about the centre (its centroid
+ * direction). On level road all of it is the point follower's. */
 void vs_tyre_sector(const vs_route *route, vs_route_cursor *cursor, double r, int n_spokes,
                     double wx, double wy, double vx, double vy, vs_tyre_contact *out);
 
-/* Area cut from a circle of radius r by flat ground at depth d (0 <= d <= 2r). */
+/* The geometry behind the sector model at one centre position, with its
+ * gradients with respect to the centre (wx, wy) — what the contact map
+ * (tyre_map.h) tabulates. */
+typedef struct vs_tyre_geometry {
+    int contact;               /* 0: the road does not reach into the circle      */
+    double area, grad_area[2]; /* a (m²) and ∂a/∂(wx, wy)                          */
+    double moment[2];          /* D = ∫(p − c) dA over the deflected area (m³)      */
+    double grad_moment[2][2];  /* ∂D_i/∂(wx, wy)_j                                 */
+    double depth_eq, grad_eq[2];   /* d_eq = a_flat⁻¹(a) >= 0 and its gradient      */
+    double depth_max, grad_max[2]; /* deepest penetration and its gradient          */
+    double road_height, road_slope; /* under the wheel centre                        */
+    int off_profile;
+} vs_tyre_geometry;
+
+void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, double r,
+                             int n_spokes, double wx, double wy, vs_tyre_geometry *g);
+
+/* The contact of a geometry for a centre moving at (vx, vy). */
+void vs_tyre_contact_from_geometry(const vs_tyre_geometry *g, double vx, double vy,
+                                   vs_tyre_contact *out);
+
+/* Area cut from a circle of radius r by flat ground at depth d (0 <= d <= 2r),
+ * and its inverse: the depth that cuts area a (0 <= a <= πr²). */
 double vs_tyre_flat_area(double r, double d);
+double vs_tyre_flat_depth(double r, double a);
+
+/* The area factor reported in the wheel<i>.area_factor channel: the deflected
+ * area over the flat-ground area at the deepest penetration,
+ * a_flat(−deflection) / a_flat(depth). 1 on level road (and airborne), below 1
+ * on a single convex obstacle (the spec's A with the depth as deflection),
+ * above 1 while the tyre touches two places at once (ground and an obstacle).
+ * Diagnostic only: it does not scale the force. */
+double vs_tyre_area_factor(double r, double deflection, double depth);
 
 #endif

@@ -90,7 +90,9 @@ static void test_level_road_identity(void)
     printf("level road, sector - point: deflection %.2g m, phi %.2g rad, A - 1 %.2g, rate %.2g m/s\n",
            worst_defl, worst_phi, worst_area, worst_rate);
     CHECK_NEAR(worst_defl, 0, 1e-12);
-    CHECK_NEAR(worst_phi, 0, 1e-12);
+    /* φ = atan of D_x / D_y: the edges are roots at x ≈ 5 m (rounding 1e-15 m)
+     * and D_y of a 0.5 mm contact is 1e-5 m³, so 1e-11 rad is rounding here */
+    CHECK_NEAR(worst_phi, 0, 1e-11);
     CHECK_NEAR(worst_area, 0, 1e-9); /* 0.5 mm deflections: the edge roots' rounding */
     CHECK_NEAR(worst_rate, 0, 1e-12);
     vs_route_free(road);
