@@ -4,6 +4,7 @@
  * state, the road and the characteristics. */
 #include "model.h"
 #include "tyre.h"
+#include "tyre_map.h"
 
 #include <math.h>
 
@@ -15,7 +16,7 @@ vs_status vs_model_init(vs_model *m, const vs_vehicle *v, const vs_route *route,
         return s;
     if (!isfinite(speed))
         return vs_error_set(err, VS_ERR_INPUT, "speed = %g is not a finite number", speed);
-    if (tyre != VS_TYRE_POINT && tyre != VS_TYRE_SECTOR)
+    if (tyre != VS_TYRE_POINT && tyre != VS_TYRE_SECTOR && tyre != VS_TYRE_SECTOR_EXACT)
         return vs_error_set(err, VS_ERR_INPUT, "unknown tyre model %d", (int)tyre);
     m->veh = *v;
     m->route = route;
@@ -35,6 +36,10 @@ vs_status vs_model_init(vs_model *m, const vs_vehicle *v, const vs_route *route,
         m->pivot_x[i] = m->wheel_ahead[i] + a->arm_d;
         m->pivot_y[i] = -(v->cg_h - a->tyre.radius - a->tyre.initial) + a->arm_e;
         m->cursor[i].i = 0;
+        m->tyre_map[i] = NULL;
+        if (tyre == VS_TYRE_SECTOR && route &&
+            !(m->tyre_map[i] = vs_tyre_map_get(route, a->tyre.radius, VS_TYRE_SPOKES, err)))
+            return VS_ERR_MEMORY;
     }
     return VS_OK;
 }
@@ -45,7 +50,9 @@ static void tyre_force(vs_model *m, int i, double wy, double wqd, vs_axle_state 
 {
     const vs_tyre *ty = &m->veh.axle[i].tyre;
     vs_tyre_contact c;
-    if (m->tyre == VS_TYRE_SECTOR)
+    if (m->tyre_map[i])
+        vs_tyre_map_contact(m->tyre_map[i], &m->cursor[i], st->wheel_x, wy, st->wheel_vx, wqd, &c);
+    else if (m->tyre != VS_TYRE_POINT) /* exact, or the sector model on level road */
         vs_tyre_sector(m->route, &m->cursor[i], ty->radius, VS_TYRE_SPOKES, st->wheel_x, wy,
                        st->wheel_vx, wqd, &c);
     else
@@ -57,6 +64,7 @@ static void tyre_force(vs_model *m, int i, double wy, double wqd, vs_axle_state 
     st->sin_phi = c.sin_phi;
     st->cos_phi = c.cos_phi;
     st->area = c.area;
+    st->tyre_depth = c.depth;
     st->airborne = c.airborne;
     st->tyre_deflection = c.deflection;
     st->tyre_rate = c.rate;

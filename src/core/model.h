@@ -12,7 +12,14 @@
 #include "route.h"
 #include "vehicle.h"
 
-typedef enum vs_tyre_model { VS_TYRE_POINT = 0, VS_TYRE_SECTOR = 1 } vs_tyre_model;
+/* Tyre models: the point follower; the sector model from its contact map
+ * (tyre_map.h, the default sector model); the sector model evaluated exactly
+ * at every call (slow; for verification). */
+typedef enum vs_tyre_model {
+    VS_TYRE_POINT = 0,
+    VS_TYRE_SECTOR = 1,
+    VS_TYRE_SECTOR_EXACT = 2
+} vs_tyre_model;
 
 /* Which form of the wheel equation (2.46): the corrected one of MODEL.md
  * (default), or the thesis's printed form, kept only to compare with
@@ -35,6 +42,7 @@ typedef struct vs_model {
     double pivot_x[VS_MAX_AXLES];     /* P_i in the body frame              */
     double pivot_y[VS_MAX_AXLES];
     vs_route_cursor cursor[VS_MAX_AXLES]; /* one per wheel: advancing queries */
+    struct vs_tyre_map *tyre_map[VS_MAX_AXLES]; /* VS_TYRE_SECTOR on a route: shared maps */
 } vs_model;
 
 /* Everything computed for one axle at one instant (channels read these). */
@@ -54,6 +62,7 @@ typedef struct vs_axle_state {
     double arm_force;        /* f^a (2.39)                                     */
     double phi, area;        /* tyre resultant direction φ and area factor A  */
     double sin_phi, cos_phi; /* of φ, set with it by the tyre model           */
+    double tyre_depth;       /* deepest penetration (area_factor channel)     */
     int airborne;            /* the tyre lost contact                          */
     int off_profile;         /* -1 before the road's start, +1 past its end, 0 on it */
 } vs_axle_state;

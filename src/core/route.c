@@ -1,6 +1,7 @@
 /* route.c — natural cubic spline road profiles and the text road reader
  * (see route.h). */
 #include "route.h"
+#include "tyre_map.h"
 
 #include <errno.h>
 #include <math.h>
@@ -147,6 +148,7 @@ void vs_route_free(vs_route *r)
 {
     if (!r)
         return;
+    vs_tyre_maps_free(r->tyre_maps);
     free(r->x);
     free(r->y);
     free(r->m);

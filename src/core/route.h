@@ -23,6 +23,9 @@ typedef struct vs_route {
     double *m;   /* spline second derivatives at the points  */
     double *top; /* per interval: an upper bound of the spline on it */
     size_t nudged; /* how many duplicate abscissas were moved  */
+    /* the sector tyre's contact maps on this road, built lazily and freed with
+     * it (tyre_map.h): a cache, the road itself never changes */
+    struct vs_tyre_map *tyre_maps;
 } vs_route;
 
 typedef struct vs_route_cursor {

@@ -1,5 +1,6 @@
 /* run.c — simulation runs (see run.h; MODEL.md "Integration", "Outputs"). */
 #include "run.h"
+#include "tyre.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -23,12 +24,14 @@ static const char *const dof_names[] = {"cg.z", "pitch.angle", "wheel1.z", "whee
 
 /* Channel layout: time; cg z/vz/az; pitch angle/rate/acc; per point z/vz/az;
  * per wheel z/vz/az/tyre_deflection/tyre_rate/force; per axle deflection,
- * rate, spring/damper/bumpstop force. */
-enum { PER_POINT = 3, PER_WHEEL = 6, PER_AXLE = 5, FIXED = 7 };
+ * rate, spring/damper/bumpstop force; per wheel force_angle/area_factor (the
+ * tyre contact's φ and area factor, after the older channels so that their
+ * positions stay). */
+enum { PER_POINT = 3, PER_WHEEL = 6, PER_AXLE = 5, PER_TYRE = 2, FIXED = 7 };
 
 static int channel_count(const vs_vehicle *v)
 {
-    return FIXED + PER_POINT * v->n_points + (PER_WHEEL + PER_AXLE) * v->n_axles;
+    return FIXED + PER_POINT * v->n_points + (PER_WHEEL + PER_AXLE + PER_TYRE) * v->n_axles;
 }
 
 static void name_channels(vs_run *r, const vs_vehicle *v)
@@ -48,6 +51,9 @@ static void name_channels(vs_run *r, const vs_vehicle *v)
     for (int i = 1; i <= v->n_axles; i++) {
         NAME("axle%d.deflection", i); NAME("axle%d.rate", i); NAME("axle%d.spring_force", i);
         NAME("axle%d.damper_force", i); NAME("axle%d.bumpstop_force", i);
+    }
+    for (int i = 1; i <= v->n_axles; i++) {
+        NAME("wheel%d.force_angle", i); NAME("wheel%d.area_factor", i);
     }
 #undef NAME
 }
@@ -86,6 +92,11 @@ static void record(vs_run *r, const vs_model *m, size_t slot, double t, const do
         const vs_axle_state *s = &e->axle[i];
         PUT(s->deflection); PUT(s->rate); PUT(s->spring_force);
         PUT(s->damper_force); PUT(s->bumpstop_force);
+    }
+    for (int i = 0; i < m->n_axles; i++) {
+        const vs_axle_state *s = &e->axle[i];
+        PUT(s->phi);
+        PUT(vs_tyre_area_factor(m->veh.axle[i].tyre.radius, s->tyre_deflection, s->tyre_depth));
     }
 #undef PUT
 }

@@ -328,6 +328,16 @@ static void geometry_from_sums(const sector *c, vs_tyre_geometry *g)
     double mx = c->dx + c->c_dx, my = c->dy + c->c_dy;
     if (!(a > 0) || !(hypot(mx, my) > 0))
         return;
+    /* d_eq = a_flat⁻¹(a): the flat-ground depth that cuts the same area; it
+     * grows with the area at the rate 1 / chord(d_eq). Below a micrometre
+     * per metre of radius the closed-form area is rounding (a tangent
+     * circle) and its rate meaningless: that is no contact, the point
+     * follower's touch-down, with a force of the order of the stiffness
+     * times 1e-6·r. */
+    double d = vs_tyre_flat_depth(c->r, a);
+    if (!(d >= VS_TYRE_MIN_DEPTH * c->r))
+        return;
+    double chord = 2 * sqrt(d * (2 * c->r - d));
     g->contact = 1;
     g->area = a;
     g->grad_area[0] = c->dadx;
@@ -338,15 +348,9 @@ static void geometry_from_sums(const sector *c, vs_tyre_geometry *g)
     g->grad_moment[0][1] = r2 * c->sc;
     g->grad_moment[1][0] = r2 * c->sc;
     g->grad_moment[1][1] = -a + r2 * c->ss;
-    /* d_eq = a_flat⁻¹(a): the flat-ground depth that cuts the same area; it
-     * grows with the area at the rate 1 / chord(d_eq) */
-    double d = vs_tyre_flat_depth(c->r, a);
-    double chord = 2 * sqrt(fmax(0.0, d * (2 * c->r - d)));
     g->depth_eq = d;
-    if (chord > 0) {
-        g->grad_eq[0] = g->grad_area[0] / chord;
-        g->grad_eq[1] = g->grad_area[1] / chord;
-    }
+    g->grad_eq[0] = g->grad_area[0] / chord;
+    g->grad_eq[1] = g->grad_area[1] / chord;
 }
 
 void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, double r,

@@ -13,6 +13,10 @@
 
 #define VS_TYRE_SPOKES 40 /* the thesis's 40 sectors */
 
+/* The sector model's contact starts at an equivalent deflection of this
+ * times the radius (below it the area is rounding): a micrometre. */
+#define VS_TYRE_MIN_DEPTH 1e-6
+
 typedef struct vs_tyre_contact {
     double deflection;  /* δ^w <= 0 (compression), 0 when airborne                   */
     double rate;        /* δ̇^w, consistent with the state (no finite differences)     */

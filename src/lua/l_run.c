@@ -98,8 +98,10 @@ static void read_sim_options(lua_State *L, int index, const vs_vehicle *v, vs_si
             o->tyre = VS_TYRE_POINT;
         else if (tyre && strcmp(tyre, "sector") == 0)
             o->tyre = VS_TYRE_SECTOR;
+        else if (tyre && strcmp(tyre, "sector_exact") == 0)
+            o->tyre = VS_TYRE_SECTOR_EXACT;
         else
-            vs_lua_error(L, "simulate: tyre = %s: expected \"point\" or \"sector\"",
+            vs_lua_error(L, "simulate: tyre = %s: expected \"point\", \"sector\" or \"sector_exact\"",
                          tyre ? tyre : luaL_typename(L, -1));
     }
     lua_pop(L, 1);
@@ -431,7 +433,9 @@ static int run_summary(lua_State *L)
     lua_setfield(L, -2, "dt");
     lua_pushnumber(L, r->options.output_dt);
     lua_setfield(L, -2, "output_dt");
-    lua_pushstring(L, r->options.tyre == VS_TYRE_SECTOR ? "sector" : "point");
+    lua_pushstring(L, r->options.tyre == VS_TYRE_SECTOR         ? "sector"
+                      : r->options.tyre == VS_TYRE_SECTOR_EXACT ? "sector_exact"
+                                                                : "point");
     lua_setfield(L, -2, "tyre");
     lua_pushstring(L, r->options.wheel_equation == VS_WHEEL_THESIS ? "thesis" : "corrected");
     lua_setfield(L, -2, "wheel_equation");

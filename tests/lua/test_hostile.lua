@@ -282,7 +282,7 @@ row(cat, "output_dt below dt", sim { dt = 0.01, output_dt = 0.001 }, "input", "o
 row(cat, "t_end < 0", sim { t_end = -1 }, "input", "t_end = -1 must be a finite number >= 0")
 row(cat, "t_end inf", sim { t_end = math.huge }, "input", "t_end = inf")
 row(cat, "t_end 1e12", sim { t_end = 1e12 }, "input", "too many")
-row(cat, "unknown tyre", sim { tyre = "balloon" }, "input", "tyre = balloon: expected \"point\" or \"sector\"")
+row(cat, "unknown tyre", sim { tyre = "balloon" }, "input", "tyre = balloon: expected \"point\", \"sector\" or \"sector_exact\"")
 row(cat, "tyre a table", sim { tyre = {} }, "input", "tyre = table")
 row(cat, "unknown equilibrium option", sim { equilibrium = "equal" }, "input", "equilibrium = \"equal\": expected one of")
 row(cat, "equilibrium a number", sim { equilibrium = 5 }, "input", "equilibrium = \"5\"")

@@ -135,7 +135,7 @@ T.raises(function() vs.simulate(v, short, { dt = -1e-3 }) end, "dt = -0.001", "n
 T.raises(function() vs.simulate(v, short, { output_dt = 0.0015 }) end, "not a whole multiple of dt",
          "output_dt not a multiple of dt")
 T.raises(function() vs.simulate(v, short, { t_end = -1 }) end, "t_end = -1", "negative t_end")
-T.raises(function() vs.simulate(v, short, { tyre = "balloon" }) end, "expected \"point\" or \"sector\"",
+T.raises(function() vs.simulate(v, short, { tyre = "balloon" }) end, "expected \"point\", \"sector\" or \"sector_exact\"",
          "unknown tyre")
 T.raises(function() vs.simulate(v, short, { equilibrium = "equal" }) end, "equilibrium = \"equal\"",
          "unknown equilibrium option")

@@ -99,8 +99,17 @@ local run_p = vs.simulate(v, flat, sim)
 sim.tyre = "sector"
 local run_s = vs.simulate(v, flat, sim)
 local worst_rel, worst_name = 0, "?"
+local worst_phi, worst_area = 0, 0
 for _, name in ipairs(run_p:channels()) do
   local a, b = run_p:channel(name), run_s:channel(name)
+  if name:find "force_angle$" or name:find "area_factor$" then
+    -- the point follower's are exactly 0 and 1: the sector's to rounding
+    for k = 1, #a do
+      if name:find "angle$" then worst_phi = math.max(worst_phi, math.abs(b[k] - a[k]))
+      else worst_area = math.max(worst_area, math.abs(b[k] - a[k])) end
+    end
+    goto next
+  end
   local scale = 0
   for k = 1, #a do scale = math.max(scale, math.abs(a[k])) end
   for k = 1, #a do
@@ -108,7 +117,10 @@ for _, name in ipairs(run_p:channels()) do
     if scale > 0 and e > worst_rel then worst_rel, worst_name = e, name end
     if scale == 0 and b[k] ~= 0 then worst_rel, worst_name = math.huge, name end
   end
+  ::next::
 end
+T.ok(worst_phi < 1e-10 and worst_area < 1e-9,
+     string.format("level road: force_angle %.2g rad, area_factor %.2g from the point follower's 0 and 1", worst_phi, worst_area))
 T.ok(worst_rel <= 1e-9, string.format("level road: sector run = point run (worst %.2g in %s)", worst_rel, worst_name))
 T.ok(math.abs(run_p:min "wheel1.tyre_deflection") > 0.01, "the comparison run moves (tyres deflected)")
 
