@@ -491,6 +491,12 @@ void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, dou
             xa = edge(&c, mx[q - 1], mf[q - 1], mx[q], mf[q]);
             xb = edge(&c, mx[k], mf[k], mx[k + 1], mf[k + 1]);
         } else if (mf[q] >= 0 && mf[q] < mf[q - 1] && mf[q] < mf[q + 1] && mf[q] < 1.0) {
+            /* a hidden arc needs the road between the neighbours to rise
+             * above the circle's lowest point there (the circle is convex) */
+            double xn = fmin(fmax(wx, mx[q - 1]), mx[q + 1]), un = xn - wx;
+            double low = wy - sqrt(fmax(0.0, (r - un) * (r + un)));
+            if (route && low >= vs_route_max_height(route, cursor, mx[q - 1], mx[q + 1]))
+                continue;
             double xm, fm = min_clearance(&c, mx[q - 1], mx[q + 1], &xm);
             if (fm >= 0)
                 continue;
