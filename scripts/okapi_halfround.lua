@@ -7,10 +7,11 @@
 -- measured). We have no measured data and no DADS results to compare against
 -- (CASES.md: the thesis's figures are not available), and our Okapi is a
 -- reconstruction (vehicles/okapi6x6.lua says how each value was made), so this
--- script can only compare our two tyre models with each other: the point
+-- script can only compare our tyre models with each other: the point
 -- follower, which feels the bump only once the wheel centre is over it, and the
--- sector model (SECTOR_TYRE.md), which feels it as soon as the tyre's circle
--- reaches it.
+-- sector model (docs/tyre.md), which feels it as soon as the tyre's circle
+-- reaches it — read from the road's contact map ("sector", the default) and
+-- evaluated exactly at every step ("sector_exact"), side by side.
 --
 -- Writes (into out/, which must exist or is created here):
 --   out/okapi_halfround_pitch.png       pitch rate, point follower vs sector
@@ -29,9 +30,12 @@ local road = vs.route.named "halfround_200mm"   -- 10 m level, bump on [10, 10.4
 local speed = 20                                 -- km/h
 local bump_from, bump_to = 10, 10.4
 
-local runs = {}
-for _, model in ipairs { "point", "sector" } do
+local MODELS = { "point", "sector", "sector_exact" }
+local runs, cpu = {}, {}
+for _, model in ipairs(MODELS) do
+  local c = os.clock()
   runs[model] = vs.simulate(vehicle, road, { speed = speed, t_end = 6, tyre = model })
+  cpu[model] = os.clock() - c
 end
 
 -- the wheels reach the bump at (bump_from + distance behind the front axle) / speed
@@ -43,13 +47,13 @@ local window = { from = arrive[1] - 0.4, to = arrive[#arrive] + 2.5 }
 
 -- Time histories of both runs, one panel per channel (plot.xy directly, for the
 -- markers where each wheel reaches the bump and per-panel ranges).
-local COLORS = { point = "#1f77b4", sector = "#d62728" }
-local TITLES = { point = "point follower", sector = "sector (40 spokes)" }
+local COLORS = { point = "#1f77b4", sector = "#d62728", sector_exact = "#2ca02c" }
+local TITLES = { point = "point follower", sector = "sector (contact map)", sector_exact = "sector (exact)" }
 local function compare(panels_in, file, title)
   local panels = {}
   for p, c in ipairs(panels_in) do
     local series = {}
-    for _, model in ipairs { "point", "sector" } do
+    for _, model in ipairs(MODELS) do
       local t, y = runs[model]:channel "time", runs[model]:channel(c.name)
       local xs, ys = {}, {}
       for k = 1, #t do
@@ -79,12 +83,13 @@ files[#files + 1] = compare({
   string.format("%s: wheel forces (compression -); the point follower's front peak, %.0f kN, is off the scale",
                 head, peak1 * 1e-3))
 
--- peaks, both models side by side
+-- peaks, the three side by side
 local channels = {
   { "pitch.rate", "rad/s", 1 },
   { "axle1.deflection", "mm", 1e3 }, { "axle2.deflection", "mm", 1e3 }, { "axle3.deflection", "mm", 1e3 },
   { "wheel1.force", "kN", 1e-3 }, { "wheel2.force", "kN", 1e-3 }, { "wheel3.force", "kN", 1e-3 },
   { "cg.az", "m/s^2", 1 }, { "mp1.az", "m/s^2", 1 },
+  { "wheel1.force_angle", "deg", 180 / math.pi }, { "wheel1.area_factor", "-", 1 },
 }
 local function peaks(run, name)
   local t, y = run:channel "time", run:channel(name)
@@ -96,18 +101,20 @@ local function peaks(run, name)
   return lo, tlo, hi, thi
 end
 print(string.format("Okapi 6x6 over the 200 mm half-round at %d km/h: peaks (min / max, time in s)", speed))
-print(string.format("  %-18s %-6s  %-34s %-34s", "channel", "unit", "point follower", "sector"))
+print(string.format("  %-18s %-6s  %-34s %-34s %-34s", "channel", "unit", "point follower", "sector (map)",
+                    "sector (exact)"))
 for _, c in ipairs(channels) do
   local cells = {}
-  for _, model in ipairs { "point", "sector" } do
+  for _, model in ipairs(MODELS) do
     local lo, tlo, hi, thi = peaks(runs[model], c[1])
     cells[#cells + 1] = string.format("%8.3f (%.2f) / %8.3f (%.2f)", lo * c[3], tlo, hi * c[3], thi)
   end
-  print(string.format("  %-18s %-6s  %-34s %-34s", c[1], c[2], cells[1], cells[2]))
+  print(string.format("  %-18s %-6s  %-34s %-34s %-34s", c[1], c[2], cells[1], cells[2], cells[3]))
 end
-for _, model in ipairs { "point", "sector" } do
+for _, model in ipairs(MODELS) do
   local s = runs[model]:summary()
-  print(string.format("  %-6s: %d RK4 steps", model, s.steps))
+  print(string.format("  %-12s: %d RK4 steps, %.3f s CPU%s", model, s.steps, cpu[model],
+                      model == "sector" and " (including building the road's contact map)" or ""))
 end
 
 -- the tyre on its own: a rig test at the static deflection, with the tyre rate

@@ -2,12 +2,16 @@
 --
 --   local tyre = require "vehsim.tyre"      (also vs.tyre)
 --
--- tyre.contact(route | nil, { radius =, x =, y =, vx = 0, vy = 0, model = "sector" | "point",
---                             spokes = 40 })
---   -> { deflection (m, <= 0), rate (m/s), phi (rad, + leaning back), area (A), airborne,
---        road_height, road_slope, off_profile, force_direction = { sin_phi, cos_phi } }
+-- tyre.contact(route | nil, { radius =, x =, y =, vx = 0, vy = 0,
+--                             model = "sector" | "sector_exact" | "point", spokes = 40 })
+--   -> { deflection (m, <= 0), rate (m/s), phi (rad, + leaning back), area (the factor
+--        on the force, 1), area_factor (diagnostic, docs/roads.md), depth (m, deepest
+--        penetration), airborne, road_height, road_slope, off_profile,
+--        force_direction = { sin_phi, cos_phi } }
 --   The wheel centre at (x, y) moving at (vx, vy); nil route = level road at 0.
---   The ground's force on the wheel is f·(−sin φ, cos φ) with f = −F(δ)·A >= 0.
+--   "sector" reads the route's contact map as simulations do; "sector_exact"
+--   evaluates the contact anew. The ground's force on the wheel is
+--   f·(−sin φ, cos φ) with f = −F(δ)·A >= 0.
 -- tyre.spokes(route | nil, { radius =, x =, y =, spokes = 40 }) -> angles, lengths
 --   spoke k at angle α_k = −π/2 + (k − 1)·2π/N (from +x, counter-clockwise: spoke 1
 --   points straight down), its length ρ_k the first road crossing along it within the

@@ -462,7 +462,9 @@ void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, dou
     for (int j = 0; j <= n_samples + 1; j++) {
         xs[j] = wx + r * cs[j];
         double y = wy + r * ss[j];
-        fs[j] = (j == 0 || j == n_samples + 1 || y >= hmax) ? 1.0 : y - road_height(&c, xs[j]);
+        /* above every road height the clearance is at least y − hmax: a
+         * bound that still orders the samples for the hidden-arc search */
+        fs[j] = (j == 0 || j == n_samples + 1) ? 1.0 : (y >= hmax ? y - hmax : y - road_height(&c, xs[j]));
     }
 
     /* the spoke and road samples merged in order of abscissa */
@@ -490,7 +492,8 @@ void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, dou
                 k++;
             xa = edge(&c, mx[q - 1], mf[q - 1], mx[q], mf[q]);
             xb = edge(&c, mx[k], mf[k], mx[k + 1], mf[k + 1]);
-        } else if (mf[q] >= 0 && mf[q] < mf[q - 1] && mf[q] < mf[q + 1] && mf[q] < 1.0) {
+        } else if (mf[q] >= 0 && mf[q] < mf[q - 1] && mf[q] <= mf[q + 1] && mf[q] < 1.0) {
+            /* (<= on one side: two samples either side of the bottom tie) */
             /* a hidden arc needs the road between the neighbours to rise
              * above the circle's lowest point there (the circle is convex) */
             double xn = fmin(fmax(wx, mx[q - 1]), mx[q + 1]), un = xn - wx;

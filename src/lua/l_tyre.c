@@ -2,9 +2,13 @@
  * and pictures; the simulation calls the core directly.
  *
  *   core.tyre.contact(route | nil, { radius =, x =, y =, vx = 0, vy = 0,
- *                                    model = "sector" | "point", spokes = 40 })
- *     -> { deflection, rate, phi, area, airborne, road_height, road_slope,
- *          off_profile, force_direction = { sin_phi, cos_phi } }
+ *                                    model = "sector" | "sector_exact" | "point",
+ *                                    spokes = 40 })
+ *     -> { deflection, rate, phi, area, area_factor, depth, airborne, road_height,
+ *          road_slope, off_profile, force_direction = { sin_phi, cos_phi } }
+ *     "sector" reads the route's shared contact map (as simulations do),
+ *     "sector_exact" evaluates the contact anew; area is the factor on the
+ *     force (1), area_factor the diagnostic of vs_tyre_area_factor.
  *   core.tyre.spokes(route | nil, { radius =, x =, y =, spokes = 40 })
  *     -> angles, lengths: spoke k (k = 1..N) points at angle
  *        α_k = −π/2 + (k − 1)·2π/N (radians from the +x axis, counter-clockwise,
@@ -16,6 +20,7 @@
 #include <string.h>
 
 #include "tyre.h"
+#include "tyre_map.h"
 #include "vs_lua.h"
 
 #define PI 3.14159265358979323846
@@ -96,26 +101,38 @@ static int tyre_contact(lua_State *L)
     centre c = read_centre(L, 2, fn);
     double vx = number_field(L, 2, "vx", 0.0, fn), vy = number_field(L, 2, "vy", 0.0, fn);
     int t = lua_getfield(L, 2, "model");
-    int sector = 1;
+    int sector = 1; /* 0 point, 1 sector (map), 2 sector exact */
     if (t != LUA_TNIL) {
         const char *name = lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
         if (name && strcmp(name, "point") == 0)
             sector = 0;
+        else if (name && strcmp(name, "sector_exact") == 0)
+            sector = 2;
         else if (!name || strcmp(name, "sector") != 0)
-            vs_lua_error(L, "%s: option 'model' must be \"sector\" or \"point\", got %s", fn,
-                         luaL_tolstring(L, -1, NULL));
+            vs_lua_error(L, "%s: option 'model' must be \"sector\", \"sector_exact\" or \"point\", "
+                         "got %s", fn, luaL_tolstring(L, -1, NULL));
     }
     lua_pop(L, 1);
     int n = spokes_field(L, 2, SPOKES_MIN, SPOKES_MAX, fn);
 
     vs_route_cursor cursor = {0};
     vs_tyre_contact out;
-    if (sector)
+    vs_tyre_map *map = NULL;
+    if (sector == 1 && route) {
+        vs_error err;
+        if (!(map = vs_tyre_map_get(route, c.r, n, &err)))
+            vs_lua_error(L, "%s: %s", fn, err.message);
+    }
+    if (map)
+        vs_tyre_map_contact(map, &cursor, c.x, c.y, vx, vy, &out);
+    else if (sector)
         vs_tyre_sector(route, &cursor, c.r, n, c.x, c.y, vx, vy, &out);
     else
         vs_tyre_point(route, &cursor, c.r, c.x, c.y, vx, vy, &out);
 
-    lua_createtable(L, 0, 10);
+    lua_createtable(L, 0, 12);
+    set_number(L, "depth", out.depth);
+    set_number(L, "area_factor", vs_tyre_area_factor(c.r, out.deflection, out.depth));
     set_number(L, "deflection", out.deflection);
     set_number(L, "rate", out.rate);
     set_number(L, "phi", out.phi);

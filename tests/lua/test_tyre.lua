@@ -20,7 +20,9 @@ for _, road in ipairs { { nil, "no route" }, { flat, "level route" } } do
       T.near(s.deflection, -d, 1e-12, what .. ": deflection")
       T.near(s.deflection, p.deflection, 1e-12, what .. ": = point follower")
       T.near(s.rate, p.rate, 1e-12, what .. ": rate = point follower")
-      T.near(s.phi, 0, 1e-12, what .. ": phi")
+      -- through the map: φ is interpolated from d·sin φ, whose slopes at the contact's
+      -- start carry the rounding of a micrometre-deep contact's direction (1e-9 rad)
+      T.near(s.phi, 0, road[1] and 1e-8 or 1e-12, what .. ": phi")
       T.near(s.area, 1, 1e-9, what .. ": A")
       T.near(s.force_direction[2], 1, 1e-12, what .. ": cos phi")
       T.eq(s.airborne, false, what .. ": in contact")
@@ -124,6 +126,34 @@ T.ok(worst_phi < 1e-10 and worst_area < 1e-9,
 T.ok(worst_rel <= 1e-9, string.format("level road: sector run = point run (worst %.2g in %s)", worst_rel, worst_name))
 T.ok(math.abs(run_p:min "wheel1.tyre_deflection") > 0.01, "the comparison run moves (tyres deflected)")
 
+-- ---- the contact map ("sector") against the exact evaluation ("sector_exact") --------------
+do
+  local worst, peak, worst_phi = 0, 0, 0
+  for x = 9.3, 11.1, 0.0137 do
+    local args = { radius = r, x = x, y = 0.46, vx = 5, vy = -0.2 }
+    args.model = "sector_exact"
+    local e = vs.tyre.contact(bump, args)
+    args.model = "sector"
+    local m = vs.tyre.contact(bump, args)
+    local fe, fm = -e.deflection * e.force_direction[2], -m.deflection * m.force_direction[2]
+    peak = math.max(peak, fe)
+    worst = math.max(worst, math.abs(fe - fm))
+    if fe > 0.05 then worst_phi = math.max(worst_phi, math.abs(e.phi - m.phi)) end
+    T.ok(m.area == 1 and e.area == 1, "the force's area factor is 1")
+    T.ok(e.area_factor > 0 and e.area_factor < 2, string.format("area_factor bounded at x = %.3f (%.3f)", x, e.area_factor))
+  end
+  T.ok(worst <= 0.005 * peak, string.format("map vs exact over the half-round: %.3f %% of the peak", 100 * worst / peak))
+  T.ok(worst_phi <= math.rad(0.5), string.format("map vs exact: phi within %.3f deg", math.deg(worst_phi)))
+  local lvl = vs.tyre.contact(flat, { radius = r, x = 3, y = r - 0.03, model = "sector_exact" })
+  T.near(lvl.area_factor, 1, 1e-9, "level road: area_factor 1")
+  T.near(lvl.depth, 0.03, 1e-12, "level road: the deepest penetration is the deflection")
+end
+-- a simulation with the exact evaluation records its tyre model and the new channels
+local exact_run = vs.simulate(v, bump, { speed = 20, t_end = 2.3, tyre = "sector_exact" })
+T.eq(exact_run:summary().tyre, "sector_exact", "summary names the tyre model")
+T.ok(exact_run:max "wheel1.force_angle" > 0.1, "force_angle channel: the force leans back on the bump")
+T.ok(exact_run:min "wheel1.area_factor" < 1, "area_factor channel: below 1 on the bump")
+
 -- ---- pictures ------------------------------------------------------------------------
 local dir = T.outdir("tyre")
 local function is_png(path)
@@ -158,7 +188,7 @@ T.raises(function() vs.tyre.contact(nil, { radius = 1, x = 0, y = math.huge }) e
 T.raises(function() vs.tyre.contact(nil, { radius = 1, x = 0, y = "a" }) end, "option 'y' must be a number", "numeric y")
 T.raises(function() vs.tyre.contact(nil, { radius = 1, x = 0, y = 0, vz = 1 }) end, "unknown option 'vz'", "unknown option")
 T.raises(function() vs.tyre.contact(nil, { radius = 1, x = 0, y = 0, model = "disc" }) end,
-         "option 'model' must be \"sector\" or \"point\"", "unknown model")
+         "option 'model' must be \"sector\", \"sector_exact\" or \"point\"", "unknown model")
 T.raises(function() vs.tyre.contact(nil, { radius = 1, x = 0, y = 0, spokes = 3 }) end, "option 'spokes'", "too few spokes")
 T.raises(function() vs.tyre.spokes(nil, { radius = 1, x = 0, y = 0, spokes = 2.5 }) end, "option 'spokes'", "integer spokes")
 T.raises(function() vs.tyre.spokes(nil, { radius = 1, x = 0, y = 0, model = "point" }) end, "unknown option 'model'", "spokes: no model")
