@@ -1,26 +1,22 @@
 /* bench_tyre.c — cost of the sector tyre against the point follower: µs per
  * RK4 step of a whole simulation (four model evaluations a step) for 2- and
  * 3-axle test vehicles at 30 km/h, dt = 1 ms, on level road, over the 200 mm
- * half-round, an ISO 8608 class D road and the Belgian-block scan, with the
+ * half-round and an ISO 8608 class D road, with the
  * point follower, the sector model from its contact map and the exact
  * sector evaluation; the maps' build time and memory; ns per single contact
  * evaluation. Prints figures; never fails on time. (The thesis saw the
- * sector model take about 2x the point follower's time.) */
+ * sector model take about 2x the point follower's time.) The Okapi 6x6 on the
+ * shipped routes: bench/bench_tyre_okapi.lua. */
 #include <math.h>
 #include <stdio.h>
 #include <time.h>
 
 #include "road_gen.h"
 #include "run.h"
-#include "crg.h"
 #include "tyre.h"
 #include "tyre_map.h"
 #include "../tests/c/vehicles.h"
 
-/* the shipped data: run from the source directory, or give it as argv[1] */
-#ifndef VS_SHARED_DIR
-#define VS_SHARED_DIR "."
-#endif
 
 static double now(void)
 {
@@ -102,10 +98,9 @@ static double ns_per_contact(const vs_route *road, vs_tyre_map *map, int model, 
     return 1e9 * best;
 }
 
-int main(int argc, char **argv)
+int main(void)
 {
-    char crg_path[1024];
-    snprintf(crg_path, sizeof crg_path, "%s/data/roads/belgian_block.crg", argc > 1 ? argv[1] : VS_SHARED_DIR);
+
     vs_error err;
     vs_profile p;
     vs_route *level = NULL, *bump = NULL, *iso = NULL;
@@ -124,24 +119,13 @@ int main(int argc, char **argv)
         goto fail;
     vs_profile_free(&p);
 
-    vs_crg *crg;
-    vs_route *paving = NULL;
-    if (vs_crg_load(crg_path, &crg, &err) != VS_OK)
-        goto fail;
-    vs_status cs = vs_crg_section(crg, 0, &p, &err);
-    vs_crg_free(crg);
-    if (cs != VS_OK || vs_route_from_profile(&paving, &p, VS_ROUTE_REFUSE, "Belgian block", &err) != VS_OK)
-        goto fail;
-    vs_profile_free(&p);
-
     struct {
         const char *name;
         const vs_route *road;
         double t_end, t_exact;
     } cases[] = {{"level road", level, 40, 4},
                  {"200 mm half-round", bump, 6, 6},
-                 {"ISO 8608 class D", iso, 40, 4},
-                 {"Belgian block (CRG)", paving, 1.2, 1.2}};
+                 {"ISO 8608 class D", iso, 40, 4}};
     const int n_cases = (int)(sizeof cases / sizeof cases[0]);
 
     /* the maps: built by a first sector run of each road (2 axles), timed */
@@ -201,7 +185,6 @@ int main(int argc, char **argv)
         double c = ns_per_contact(contact[i].road, NULL, 2, contact[i].x0, contact[i].x1, 0.46);
         printf("%-20s %12.1f %12.1f %12.1f\n", contact[i].name, a, b, c);
     }
-    vs_route_free(paving);
     vs_route_free(level);
     vs_route_free(bump);
     vs_route_free(iso);

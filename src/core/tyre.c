@@ -30,7 +30,7 @@ static int road_at(const vs_route *route, vs_route_cursor *cursor, double x, dou
     return vs_route_eval(route, cursor, x, h, slope);
 }
 
-static void set_airborne(vs_tyre_contact *out)
+void vs_tyre_set_airborne(vs_tyre_contact *out)
 {
     out->airborne = 1;
     out->depth = 0;
@@ -51,7 +51,7 @@ void vs_tyre_point(const vs_route *route, vs_route_cursor *cursor, double r, dou
     out->road_slope = slope;
     double defl = wy - r - h; /* = q + δ^t − h^r (2.22) */
     if (defl > 0) {
-        set_airborne(out);
+        vs_tyre_set_airborne(out);
         return;
     }
     out->airborne = 0;
@@ -545,7 +545,7 @@ void vs_tyre_contact_from_geometry(const vs_tyre_geometry *g, double vx, double 
     out->road_slope = g->road_slope;
     out->depth = g->depth_max;
     if (!g->contact) {
-        set_airborne(out);
+        vs_tyre_set_airborne(out);
         return;
     }
     out->airborne = 0;

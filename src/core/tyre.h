@@ -69,6 +69,10 @@ void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, dou
 void vs_tyre_contact_from_geometry(const vs_tyre_geometry *g, double vx, double vy,
                                    vs_tyre_contact *out);
 
+/* Sets out to no contact (deflection, rate, φ, depth 0; A = 1); the road
+ * fields are left as they are. */
+void vs_tyre_set_airborne(vs_tyre_contact *out);
+
 /* Area cut from a circle of radius r by flat ground at depth d (0 <= d <= 2r),
  * and its inverse: the depth that cuts area a (0 <= a <= πr²). */
 double vs_tyre_flat_area(double r, double d);

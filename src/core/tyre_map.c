@@ -399,17 +399,6 @@ void vs_tyre_map_stats_get(vs_tyre_map *m, vs_tyre_map_stats *out)
 
 /* ---- evaluation ------------------------------------------------------------ */
 
-static void set_airborne(vs_tyre_contact *out)
-{
-    out->airborne = 1;
-    out->deflection = 0;
-    out->rate = 0;
-    out->phi = 0;
-    out->sin_phi = 0;
-    out->cos_phi = 1;
-    out->depth = 0;
-}
-
 void vs_tyre_map_contact(vs_tyre_map *m, vs_route_cursor *cursor, double wx, double wy,
                          double vx, double vy, vs_tyre_contact *out)
 {
@@ -440,7 +429,7 @@ void vs_tyre_map_contact(vs_tyre_map *m, vs_route_cursor *cursor, double wx, dou
                        dqu[1] * col->de[li + 1]) * m->inv_hx;
     const double t = e + m->r - wy, ft = t * m->inv_hs;
     if (!(t > 0)) { /* above the first touch */
-        set_airborne(out);
+        vs_tyre_set_airborne(out);
         return;
     }
     if (!(ft < (double)(m->n_bt * BS))) { /* beyond the grid: exact */
@@ -475,7 +464,7 @@ void vs_tyre_map_contact(vs_tyre_map *m, vs_route_cursor *cursor, double wx, dou
     /* back to the deflection: add flat ground's */
     const double d = f[0] + t;
     if (!(d > 0)) {
-        set_airborne(out);
+        vs_tyre_set_airborne(out);
         return;
     }
     /* ṫ = E'·vx − vy: the centre's approach to the first-touch height */

@@ -14,6 +14,7 @@
 #include "check.h"
 #include "crg.h"
 #include "road_gen.h"
+#include "test_roads.h"
 #include "tyre.h"
 
 #include <stdlib.h>
@@ -23,15 +24,6 @@
 #define VS_SHARED_DIR "."
 #endif
 
-static vs_route *route_of(vs_status s, vs_profile *p)
-{
-    vs_route *r = NULL;
-    vs_error err;
-    if (s == VS_OK)
-        vs_route_from_profile(&r, p, VS_ROUTE_REFUSE, "test road", &err);
-    vs_profile_free(p);
-    return r;
-}
 
 /* vertical force per unit stiffness of a linear tyre: −δ·A·cos φ */
 static double vertical(const vs_tyre_contact *c) { return -c->deflection * c->area * c->cos_phi; }

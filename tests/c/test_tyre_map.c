@@ -26,6 +26,7 @@
 #include "crg.h"
 #include "pool.h"
 #include "road_gen.h"
+#include "test_roads.h"
 #include "run.h"
 #include "tyre_map.h"
 #include "vehicles.h"
@@ -37,15 +38,6 @@
 #endif
 #define PI 3.14159265358979323846
 
-static vs_route *route_of(vs_status s, vs_profile *p)
-{
-    vs_route *r = NULL;
-    vs_error err;
-    if (s == VS_OK)
-        vs_route_from_profile(&r, p, VS_ROUTE_REFUSE, "test road", &err);
-    vs_profile_free(p);
-    return r;
-}
 
 static vs_route *crg_bump(void)
 {
