@@ -29,7 +29,7 @@
 typedef struct vs_tyre_map vs_tyre_map;
 
 /* Grid spacings used by vs_tyre_map_get: wheel x and height s (m). */
-#define VS_TYRE_MAP_DX 0.01
+#define VS_TYRE_MAP_DX 0.005
 #define VS_TYRE_MAP_DS 0.0025
 
 /* The map of route for tyres of radius r with n_spokes, created on first use

@@ -7,18 +7,17 @@
  *    sinking at 0.3 m/s: the map's vertical force within 0.5 % of the peak
  *    of the exact one for a tyre of 1.2 MN/m and 3.6 kN·s/m, φ within 0.5°
  *    where the force is above 5 % of its peak; the deflection rate on its
- *    own within 10 % of its peak (the map rounds, over one 10 mm cell, the
- *    square-root fall of the rate as the tyre leaves an obstacle);
+ *    own within 10 % of its peak (the map rounds, over one 5 mm cell, the
+ *    square-root rise and fall of the rate as the tyre meets and leaves an
+ *    obstacle);
  *  - whole simulations (2-axle vehicle, 20 km/h, tyre damping 2 × 1 800
  *    N·s/m, output every 1 ms step): over each obstacle no wheel-force
  *    change larger than 1 % of the peak per millimetre of travel beyond what
  *    the point follower shows on a smooth (long-wave) road, for the map and
  *    the exact evaluation alike, while the tyre stays on the ground (a wheel
  *    that lands after the bump meets the ground's damping force at once,
- *    the same with either tyre model); and the map's run within 0.75 % of
- *    the peak of the exact run away from those landings (the rig's 0.5 %
- *    plus the damping force of the rate the map rounds where the tyre first
- *    meets a bump: the rate rises like a square root there);
+ *    the same with either tyre model); and the map's run within 0.5 % of the
+ *    peak of the exact run away from those landings;
  *  - several threads sharing one route's map get the serial results.
  * Independent references: the point follower's closed form, and the exact
  * evaluation (tested on its own in test_tyre.c). */
@@ -257,7 +256,7 @@ static void test_simulation_smoothness(void)
                ex.per_mm, pt.landing, sm.landing, ex.landing, diff);
         CHECK(sm.per_mm <= 1.0 + base.per_mm);
         CHECK(ex.per_mm <= 1.0 + base.per_mm);
-        CHECK(diff <= 0.75);
+        CHECK(diff <= 0.5);
         vs_run_free(pt.run);
         vs_run_free(sm.run);
         vs_run_free(ex.run);
