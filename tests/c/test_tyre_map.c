@@ -18,7 +18,8 @@
  *    that lands after the bump meets the ground's damping force at once,
  *    the same with either tyre model); and the map's run within 0.5 % of the
  *    peak of the exact run away from those landings;
- *  - several threads sharing one route's map get the serial results.
+ *  - several threads sharing one route's map get the serial results; a
+ *    stretch built ahead of time gives what lazy building gives.
  * Independent references: the point follower's closed form, and the exact
  * evaluation (tested on its own in test_tyre.c). */
 #include "check.h"
@@ -309,9 +310,41 @@ static void test_threads(void)
     vs_route_free(shared);
 }
 
+/* Building a stretch ahead of time gives the same contact as building it
+ * lazily, and builds nothing twice. */
+static void test_prebuild(void)
+{
+    vs_profile p;
+    vs_route *road = route_of(vs_road_half_round(10, 0.2, 5, 0.001, &p, NULL), &p);
+    vs_tyre_map *lazy = vs_tyre_map_new(road, 0.5, 40, VS_TYRE_MAP_DX, VS_TYRE_MAP_DS, NULL);
+    vs_tyre_map *pre = vs_tyre_map_new(road, 0.5, 40, VS_TYRE_MAP_DX, VS_TYRE_MAP_DS, NULL);
+    CHECK(lazy && pre);
+    if (!lazy || !pre)
+        return;
+    CHECK(vs_tyre_map_build(pre, 9.0, 11.5, 0.0, 0.3, NULL) == VS_OK); /* t beyond 0.4·r: clamped */
+    vs_tyre_map_stats before, after;
+    vs_tyre_map_stats_get(pre, &before);
+    int same = 1;
+    for (double x = 9.0; x < 11.5; x += 0.0029) {
+        vs_tyre_contact a, b;
+        vs_tyre_map_contact(lazy, NULL, x, 0.45, 5, -0.1, &a);
+        vs_tyre_map_contact(pre, NULL, x, 0.45, 5, -0.1, &b);
+        same &= a.deflection == b.deflection && a.rate == b.rate && a.phi == b.phi;
+    }
+    vs_tyre_map_stats_get(pre, &after);
+    printf("prebuilt stretch: %zu blocks, %zu envelope columns\n", before.blocks, before.columns);
+    CHECK(before.blocks > 0);
+    CHECK(after.blocks == before.blocks); /* everything needed was there */
+    CHECK(same);
+    vs_tyre_map_free(lazy);
+    vs_tyre_map_free(pre);
+    vs_route_free(road);
+}
+
 int main(void)
 {
     test_level_identity();
+    test_prebuild();
     vs_profile p;
     vs_route *hr = route_of(vs_road_half_round(5, 0.2, 5, 0.001, &p, NULL), &p);
     check_map(hr, 4.2, 6.2, "200 mm half-round");
