@@ -14,6 +14,7 @@
 #include "check.h"
 #include "crg.h"
 #include "road_gen.h"
+#include "test_roads.h"
 #include "tyre.h"
 
 #include <stdlib.h>
@@ -23,15 +24,6 @@
 #define VS_SHARED_DIR "."
 #endif
 
-static vs_route *route_of(vs_status s, vs_profile *p)
-{
-    vs_route *r = NULL;
-    vs_error err;
-    if (s == VS_OK)
-        vs_route_from_profile(&r, p, VS_ROUTE_REFUSE, "test road", &err);
-    vs_profile_free(p);
-    return r;
-}
 
 /* vertical force per unit stiffness of a linear tyre: −δ·A·cos φ */
 static double vertical(const vs_tyre_contact *c) { return -c->deflection * c->area * c->cos_phi; }
@@ -90,7 +82,9 @@ static void test_level_road_identity(void)
     printf("level road, sector - point: deflection %.2g m, phi %.2g rad, A - 1 %.2g, rate %.2g m/s\n",
            worst_defl, worst_phi, worst_area, worst_rate);
     CHECK_NEAR(worst_defl, 0, 1e-12);
-    CHECK_NEAR(worst_phi, 0, 1e-12);
+    /* φ = atan of D_x / D_y: the edges are roots at x ≈ 5 m (rounding 1e-15 m)
+     * and D_y of a 0.5 mm contact is 1e-5 m³, so 1e-11 rad is rounding here */
+    CHECK_NEAR(worst_phi, 0, 1e-11);
     CHECK_NEAR(worst_area, 0, 1e-9); /* 0.5 mm deflections: the edge roots' rounding */
     CHECK_NEAR(worst_rate, 0, 1e-12);
     vs_route_free(road);
