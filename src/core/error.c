@@ -49,6 +49,7 @@ const char *vs_status_name(vs_status status)
     case VS_ERR_MEMORY: return "memory";
     case VS_ERR_DIVERGED: return "diverged";
     case VS_ERR_NOCONVERGE: return "no-convergence";
+    case VS_ERR_INTERRUPTED: return "interrupted";
     }
     return "unknown";
 }

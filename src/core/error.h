@@ -16,7 +16,8 @@ typedef enum vs_status {
     VS_ERR_FORMAT,    /* a file was read but its content is malformed    */
     VS_ERR_MEMORY,    /* allocation failed                               */
     VS_ERR_DIVERGED,  /* a simulation state became non-finite            */
-    VS_ERR_NOCONVERGE /* an iterative method did not converge            */
+    VS_ERR_NOCONVERGE, /* an iterative method did not converge           */
+    VS_ERR_INTERRUPTED /* stopped on request (Ctrl-C, SIGTERM)           */
 } vs_status;
 
 #define VS_ERROR_MSG_MAX 512

@@ -64,8 +64,12 @@ int vs_pool_cpu_count(void)
 
 vs_pool *vs_pool_new(int n_workers)
 {
+    if (n_workers > VS_POOL_MAX_WORKERS)
+        return NULL;
     if (n_workers <= 0)
         n_workers = vs_pool_cpu_count();
+    if (n_workers > VS_POOL_MAX_WORKERS) /* a machine with more processors */
+        n_workers = VS_POOL_MAX_WORKERS;
     vs_pool *p = calloc(1, sizeof *p);
     if (!p)
         return NULL;

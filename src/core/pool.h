@@ -10,9 +10,13 @@
 
 typedef struct vs_pool vs_pool;
 
+/* The most threads a pool takes (vs.workers and VEHSIM_WORKERS refuse more). */
+#define VS_POOL_MAX_WORKERS 1024
+
 /* A pool of n_workers threads (0: one per online processor). The calling
  * thread also works during vs_pool_run, so n_workers = 1 means no extra
- * thread. Returns NULL when threads cannot be created. */
+ * thread. Returns NULL when threads cannot be created or n_workers is over
+ * VS_POOL_MAX_WORKERS (never a silent clamp). */
 vs_pool *vs_pool_new(int n_workers);
 
 void vs_pool_free(vs_pool *pool);

@@ -1,6 +1,8 @@
 /* run.c — simulation runs (see run.h; MODEL.md "Integration", "Outputs"). */
 #include "run.h"
 
+#include "interrupt.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -123,6 +125,33 @@ static vs_status check_options(const vs_sim_options *o, size_t *n_out, int *step
     return VS_OK;
 }
 
+/* What a run on this vehicle and road may be asked: the vehicle drives forward
+ * (speed > 0; speed 0 only with no road, for free vibration and drop tests:
+ * on a road it would sit on the first point, a road never crossed), and the
+ * channels it will hold fit under the stated memory cap (t_end = 1e6 s at
+ * 0.01 s is 1e8 instants × 40 channels = 32 GB: refused before allocating). */
+static vs_status check_physical(const vs_vehicle *v, const vs_route *route,
+                                const vs_sim_options *o, size_t n_out, vs_error *err)
+{
+    if (o->speed < 0 || (route && o->speed == 0))
+        return vs_error_set(err, VS_ERR_INPUT,
+                            "speed = %g km/h (%g m/s) must be > 0: the vehicle drives forward along "
+                            "the road%s", o->speed * 3.6, o->speed,
+                            route ? " (speed 0 is for runs without a road)" : "");
+    double cap_mb = o->max_memory_mb > 0 ? o->max_memory_mb : VS_RUN_MEMORY_MB_DEFAULT;
+    if (!(o->max_memory_mb >= 0) || !isfinite(o->max_memory_mb))
+        return vs_error_set(err, VS_ERR_INPUT, "max_memory_mb = %g must be a finite number >= 0",
+                            o->max_memory_mb);
+    double mb = (double)n_out * channel_count(v) * sizeof(double) / (1024.0 * 1024.0);
+    if (mb > cap_mb)
+        return vs_error_set(err, VS_ERR_INPUT,
+                            "t_end = %g s at output_dt = %g s: %zu output instants × %d channels "
+                            "need %.0f MB, over the cap of %.0f MB (raise it with the option "
+                            "max_memory_mb, or give a larger output_dt)", o->t_end, o->output_dt,
+                            n_out, channel_count(v), mb, cap_mb);
+    return VS_OK;
+}
+
 static vs_run *run_alloc(const vs_vehicle *v, size_t capacity)
 {
     vs_run *r = calloc(1, sizeof *r);
@@ -183,6 +212,10 @@ vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_o
     vs_status s = check_options(opt, &n_out, &per_output, err);
     if (s != VS_OK)
         return s;
+    if ((s = check_physical(v, route, opt, n_out, err)) != VS_OK)
+        return s;
+    if (vs_interrupt_pending()) /* a batch's jobs not yet started when Ctrl-C came */
+        return vs_error_set(err, VS_ERR_INTERRUPTED, "interrupted before the simulation started");
     vs_model m;
     if ((s = vs_model_init(&m, v, route, opt->speed, opt->tyre, err)) != VS_OK)
         return s;
@@ -245,6 +278,13 @@ vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_o
                 r->t_past_end[i] = t;
         }
         for (int sub = 0; sub < per_output && k + 1 < n_out; sub++, step++) {
+            /* a stop request (Ctrl-C) is honoured within 1024 steps, not at the end */
+            if ((step & 1023) == 0 && vs_interrupt_pending()) {
+                status = vs_error_set(err, VS_ERR_INTERRUPTED,
+                                      "interrupted at t = %.6g s of t_end = %g s", (double)step * dt,
+                                      opt->t_end);
+                break;
+            }
             memcpy(last_good, y, sizeof y);
             bad = vs_model_rk4_step(&m, (double)step * dt, dt, y);
             int bad_dof = -1;
@@ -258,6 +298,10 @@ vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_o
         }
     }
     r->steps = step;
+    if (status == VS_ERR_INTERRUPTED) {
+        vs_run_free(r);
+        return status;
+    }
     if (status == VS_OK)
         r->t_stopped = (double)step * dt;
     *out = r;

@@ -23,7 +23,12 @@ typedef struct vs_sim_options {
     vs_wheel_equation wheel_equation;
     double q0[VS_MAX_DOF];  /* perturbation added to the equilibrium displacements */
     double qd0[VS_MAX_DOF]; /* initial velocities                                  */
+    double max_memory_mb;   /* cap on the run's channels (MB); 0: the default below */
 } vs_sim_options;
+
+/* A run's channels may take this much memory unless max_memory_mb says more:
+ * 25 s of the demo 4x4 at 0.01 s take 0.1 MB, a 1e5 s drive 100 MB. */
+#define VS_RUN_MEMORY_MB_DEFAULT 1024.0
 
 void vs_sim_options_default(vs_sim_options *o);
 
@@ -48,7 +53,9 @@ typedef struct vs_run {
 } vs_run;
 
 /* Run a simulation. On VS_ERR_DIVERGED *out still holds the run up to the
- * last finite state (the caller frees it); other errors leave *out NULL. */
+ * last finite state (the caller frees it); other errors leave *out NULL.
+ * VS_ERR_INTERRUPTED: vs_interrupt_pending() was seen (before the start or
+ * within 1024 RK4 steps of the request). */
 vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_options *opt,
                       vs_run **out, vs_error *err);
 

@@ -33,10 +33,24 @@ static vs_status check_finite(double value, const char *path, vs_error *err)
     return VS_OK;
 }
 
+/* Every component of the model is passive: its force opposes its deflection or
+ * rate, so no slope may be negative. A negative damper or tyre-damping slope
+ * feeds energy into the vehicle (a VDV of 60 instead of 12 with no warning),
+ * a negative spring, bump-stop or tyre slope has no stable static state. */
 static vs_status check_charac(const vs_charac *ch, const char *path, vs_error *err)
 {
     vs_charac copy;
-    return vs_charac_init(&copy, ch->x, ch->c, path, err);
+    vs_status s = vs_charac_init(&copy, ch->x, ch->c, path, err);
+    if (s != VS_OK)
+        return s;
+    for (int i = 0; i < 6; i++)
+        if (ch->c[i] < 0)
+            return vs_error_set(err, VS_ERR_INPUT,
+                                "%s.c%d = %g is negative: a suspension or tyre element is passive "
+                                "(its slopes are >= 0); a negative slope %s", path, i + 1, ch->c[i],
+                                strstr(path, "damp") ? "feeds energy into the vehicle"
+                                                     : "has no stable static state");
+    return VS_OK;
 }
 
 static vs_status check_element(const vs_element *e, const char *path, int has_initial,

@@ -10,7 +10,9 @@
  *   run:vehicle() -> the vehicle as simulated (preloads after equilibrium)
  * A diverging simulation raises its error (time, DOF, last state) unless
  * opts.partial is true, when the partial run and the message are returned. */
+#include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -70,7 +72,7 @@ static void read_initial(lua_State *L, int index, const char *key, double *out, 
 
 static const char *const sim_options[] = {"speed", "dt", "output_dt", "t_end", "tyre",
                                           "equilibrium", "wheel_equation", "initial", "partial",
-                                          NULL};
+                                          "max_memory_mb", NULL};
 
 static vs_equilibrium_option check_equilibrium_option(lua_State *L, const char *name)
 {
@@ -92,6 +94,7 @@ static void read_sim_options(lua_State *L, int index, const vs_vehicle *v, vs_si
     o->dt = number_field(L, index, "dt", o->dt);
     o->output_dt = number_field(L, index, "output_dt", o->output_dt);
     o->t_end = number_field(L, index, "t_end", o->t_end);
+    o->max_memory_mb = number_field(L, index, "max_memory_mb", o->max_memory_mb);
     if (lua_getfield(L, index, "tyre") != LUA_TNIL) {
         const char *tyre = lua_tostring(L, -1);
         if (tyre && strcmp(tyre, "point") == 0)
@@ -194,7 +197,13 @@ static int l_simulate(lua_State *L)
         lua_setiuservalue(L, -2, 1);
     }
     vs_error err;
+    vs_lua_watch_signals();
     vs_status s = vs_simulate(v, route, &o, &b->run, &err);
+    if (vs_lua_unwatch_signals() && s != VS_ERR_INTERRUPTED) { /* came as the run ended */
+        vs_run_free(b->run);
+        b->run = NULL;
+        s = vs_error_set(&err, VS_ERR_INTERRUPTED, "interrupted at the end of the simulation");
+    }
     if (s == VS_OK)
         return 1;
     if (s == VS_ERR_DIVERGED && partial && b->run) {
@@ -222,6 +231,24 @@ static int pool_gc(lua_State *L)
     return 0;
 }
 
+/* VEHSIM_WORKERS, under the limits of vs.workers (0..VS_POOL_MAX_WORKERS). */
+static int env_workers(lua_State *L)
+{
+    const char *env = getenv("VEHSIM_WORKERS");
+    if (!env || !*env)
+        return 0;
+    char *end;
+    errno = 0;
+    long n = strtol(env, &end, 10);
+    if (errno || *end || end == env || n < 0 || n > VS_POOL_MAX_WORKERS) {
+        char shown[48];
+        snprintf(shown, sizeof shown, "%.40s%s", env, strlen(env) > 40 ? "..." : "");
+        vs_lua_error(L, "VEHSIM_WORKERS = '%s': give 1..%d worker threads, or 0 for one per "
+                     "processor (refused, not clamped)", shown, VS_POOL_MAX_WORKERS);
+    }
+    return (int)n;
+}
+
 /* The process's pool, created on first use with VEHSIM_WORKERS threads
  * (default: one per processor), or replaced by core.run.set_workers(n). */
 static vs_pool *get_pool(lua_State *L, int workers)
@@ -231,10 +258,8 @@ static vs_pool *get_pool(lua_State *L, int workers)
     lua_pop(L, 1);
     if (b && b->pool && (workers == 0 || vs_pool_workers(b->pool) == workers))
         return b->pool;
-    if (workers == 0) {
-        const char *env = getenv("VEHSIM_WORKERS");
-        workers = env ? atoi(env) : 0;
-    }
+    if (workers == 0)
+        workers = env_workers(L);
     if (b) {
         vs_pool_free(b->pool);
     } else {
@@ -254,8 +279,9 @@ static vs_pool *get_pool(lua_State *L, int workers)
 static int l_set_workers(lua_State *L)
 {
     lua_Integer n = luaL_checkinteger(L, 1);
-    if (n < 0 || n > 1024)
-        return vs_lua_error(L, "workers = %d: give 1..1024, or 0 for one per processor", (int)n);
+    if (n < 0 || n > VS_POOL_MAX_WORKERS)
+        return vs_lua_error(L, "workers = %I: give 1..%d, or 0 for one per processor", n,
+                            VS_POOL_MAX_WORKERS);
     lua_pushinteger(L, vs_pool_workers(get_pool(L, n == 0 ? vs_pool_cpu_count() : (int)n)));
     return 1;
 }
@@ -309,7 +335,14 @@ static int l_simulate_many(lua_State *L)
         lua_rawseti(L, keep, i + 1);
         lua_pop(L, 3);
     }
-    vs_pool_run(get_pool(L, 0), n, run_batch_job, jobs);
+    vs_pool *pool = get_pool(L, 0);
+    vs_lua_watch_signals();
+    vs_pool_run(pool, n, run_batch_job, jobs); /* every job polls the stop request */
+    if (vs_lua_unwatch_signals()) {
+        for (int i = 0; i < n; i++)
+            vs_run_free(jobs[i].run);
+        return vs_lua_error(L, "simulate_many: interrupted (%d simulations)", n);
+    }
     lua_createtable(L, n, 0);
     lua_createtable(L, n, 0);
     for (int i = 0; i < n; i++) {

@@ -98,6 +98,14 @@ int vs_lua_open_optim(lua_State *L);
  * core.tyre.spokes. */
 int vs_lua_open_tyre(lua_State *L);
 
+/* For the time of a long core call (vs_signals.c): SIGINT and SIGTERM set
+ * the core's stop request (interrupt.h) instead of waiting for the call.
+ * vs_lua_unwatch_signals puts the previous handlers back and returns 1 if a
+ * signal came (the request is then consumed: the caller raises
+ * "interrupted"). Calls nest; no Lua error may be raised in between. */
+void vs_lua_watch_signals(void);
+int vs_lua_unwatch_signals(void);
+
 /* The C module "vehsim.core". */
 int luaopen_vehsim_core(lua_State *L);
 

@@ -613,13 +613,17 @@ static void test_divergence(void)
     vs_error e = {0};
     vs_run *run = NULL;
 
-    /* a negative-stiffness spring: the time/state error, never NaN results */
-    vs_vehicle v = test_vehicle(2, -2e6, 1e4, 1e6, 0.8, 0.0);
+    /* RK4 past its stability limit (a 1e9 N/m tyre at dt = 0.01 s: omega·dt
+     * about 14 > 2.8): the time/state error, never NaN results. (A negative
+     * spring, the old way to diverge, is now refused as input.) */
+    vs_vehicle v = test_vehicle(2, 2e5, 1e4, 1e9, 0.8, 0.0);
     vs_sim_options_default(&o);
     o.equilibrium = VS_EQ_NONE;
+    o.dt = o.output_dt = 0.01;
     o.t_end = 5;
+    o.q0[2] = 0.001;
     vs_status s = vs_simulate(&v, NULL, &o, &run, &e);
-    expect("negative-stiffness spring", s, VS_ERR_DIVERGED, e.message, "t = ", "cg.z = ");
+    expect("RK4 beyond its stability limit", s, VS_ERR_DIVERGED, e.message, "t = ", "cg.z = ");
     check_partial(run);
     if (run)
         CHECK(run->t_stopped < 5);
@@ -638,21 +642,15 @@ static void test_divergence(void)
     vs_run_free(run);
     n++;
 
-    /* the same negative spring with an equilibrium asked for: no static
-     * solution near the start, Newton and settling fail */
+    /* a negative-stiffness spring has no stable static state: refused */
     v = test_vehicle(2, -2e6, 1e4, 1e6, 0.8, 0.0);
     vs_sim_options_default(&o);
     o.t_end = 1;
-    o.equilibrium = VS_EQ_EQUILIBRIUM;
     run = (vs_run *)1;
     s = vs_simulate(&v, NULL, &o, &run, &e);
-    CHECK(s == VS_ERR_NOCONVERGE || s == VS_ERR_DIVERGED);
-    if (s != VS_ERR_NOCONVERGE && s != VS_ERR_DIVERGED)
-        fprintf(stderr, "  row 'unstable equilibrium': got %s: %s\n", st(s), e.message);
-    CHECK(e.message[0] != '\0');
-    if (s == VS_ERR_DIVERGED)
-        check_partial(run);
-    vs_run_free(s == VS_ERR_DIVERGED ? run : NULL);
+    expect("negative-stiffness spring", s, VS_ERR_INPUT, e.message, "axle1.spring.c1 = -2e+06",
+           "negative");
+    CHECK(run == NULL);
     n++;
 
     /* springs far too soft to carry the body (1 N/m) and no preload

@@ -294,12 +294,15 @@ row(cat, "speed NaN", sim { speed = 0 / 0 }, "input", "speed = ")
 
 -- ---- diverging simulations ----------------------------------------------------------------
 cat = "diverging simulations"
-local unstable = with("axles.1.spring", { count = 2, initial = -0.12, characteristic = vs.characteristic.linear(-2e6, 0.3) })
+-- RK4 beyond its stability limit: a 3e8 N/m tyre at dt = 0.01 s, kicked (a negative
+-- spring, the old way to diverge, is refused as input: test_hostile_limits.lua)
+local unstable = with("axles.1.tyre.stiffness", vs.characteristic.linear(3e8, 0.2))
 local uv = vs.vehicle(unstable)
-row(cat, "negative-stiffness spring", function() vs.simulate(uv, short, { equilibrium = "none", t_end = 5 }) end,
+local UNSTABLE = { t_end = 5, dt = 0.01, output_dt = 0.01, initial = { q = { 0.01 } } }
+row(cat, "RK4 beyond its stability limit", function() vs.simulate(uv, short, UNSTABLE) end,
     "diverged", "at t = ", "cg.z = ")
 good(cat, "partial run: finite numbers only", function()
-  local run, msg = vs.simulate(uv, short, { equilibrium = "none", t_end = 5, partial = true })
+  local run, msg = vs.simulate(uv, short, { t_end = 5, dt = 0.01, output_dt = 0.01, initial = { q = { 0.01 } }, partial = true })
   assert(msg and msg:find("t = ", 1, true), "a message")
   for _, name in ipairs(run:channels()) do
     for _, x in ipairs(run:channel(name)) do assert(x == x and math.abs(x) < math.huge, name .. " is not finite") end
@@ -310,7 +313,7 @@ row(cat, "200 m/s wheel kick", function() vs.simulate(v, short, { t_end = 2, ini
 row(cat, "springs of 1 N/m, no preload adjustment", function()
   vs.simulate(vs.vehicle(with("axles.1.spring.c", { 1, 1, 1, 1, 1, 1 })), short, { equilibrium = "equilibrium", t_end = 1 })
 end, "noconverge", "no static equilibrium found for 'hostile'")
-local many = vs.simulate_many{ { uv, short, { equilibrium = "none", t_end = 5 } }, { v, short, { t_end = 0.5 } } }
+local many = vs.simulate_many{ { uv, short, UNSTABLE }, { v, short, { t_end = 0.5 } } }
 T.ok(many[1] == false and many[2], "simulate_many: the diverging job fails, the other runs")
 
 -- ---- study definitions --------------------------------------------------------------------

@@ -144,14 +144,18 @@ T.raises(function() vs.simulate(v, short, { initial = { q = { 0, 0, 0, 0, 0 } } 
          "initial.q has 5 values, the vehicle has 4 DOF", "too many initial values")
 T.raises(function() vs.simulate(short, v) end, "vehsim.vehicle expected", "arguments swapped")
 
--- ---- divergence: a negative-stiffness spring ends with time and state -------------------
+-- ---- divergence: RK4 past its stability limit ends with time and state -------------------
+-- (a 3e8 N/m tyre at dt = 0.01 s, kicked by 1 cm, over RK4's 2.8; a negative
+-- spring, the old example, is refused as input)
 local unstable = vehicle()
-unstable.axles[1].spring = vs.characteristic.linear(-2e6, 0.3)
-local ok, err = pcall(vs.simulate, unstable, short, { equilibrium = "none", t_end = 5 })
+unstable.axles[1].tyre.stiffness = vs.characteristic.linear(3e8, 0.2)
+local UNSTABLE = { t_end = 5, dt = 0.01, output_dt = 0.01, initial = { q = { 0.01 } } }
+local ok, err = pcall(vs.simulate, unstable, short, UNSTABLE)
 T.ok(not ok, "an unstable vehicle does not return NaN results")
 T.ok(tostring(err):find("t = ", 1, true) and tostring(err):find("cg.z = ", 1, true),
      "the error names the time and the last state: " .. tostring(err))
-local partial, msg = vs.simulate(unstable, short, { equilibrium = "none", t_end = 5, partial = true })
+local partial, msg = vs.simulate(unstable, short, { t_end = 5, dt = 0.01, output_dt = 0.01,
+                                                   initial = { q = { 0.01 } }, partial = true })
 T.ok(msg and partial:summary().diverged, "partial = true returns the run so far and the message")
 T.ok(partial:count() > 1 and partial:summary().t_end < 5, "the run so far holds the good instants")
 
@@ -163,7 +167,7 @@ for i = 1, 5 do
   jobs[i] = { v, road, opts }
   singles[i] = vs.simulate(v, road, opts)
 end
-jobs[6] = { unstable, short, { equilibrium = "none", t_end = 5 } }
+jobs[6] = { unstable, short, UNSTABLE }
 for _, workers in ipairs { 1, 2, 3 } do
   T.eq(vs.workers(workers), workers, "workers set to " .. workers)
   local runs, errors = vs.simulate_many(jobs)
