@@ -50,6 +50,7 @@
 --   at         = time of the single frame when file ends in .png (default the middle)
 --   max_frames = 1500 (refuse bigger GIFs)
 local plot = require "vehsim.plot"
+local sandbox = require "vehsim.sandbox"
 
 local M = {}
 
@@ -108,10 +109,9 @@ end
 
 function M.load_geometry(path)
   if type(path) ~= "string" then error("vs.animation.load_geometry: path must be a string", 2) end
-  local chunk, err = loadfile(path, "t")
-  if not chunk then error("vs.animation.load_geometry: " .. err, 2) end
-  local ok, g = pcall(chunk)
-  if not ok then error("vs.animation.load_geometry: " .. tostring(g), 2) end
+  -- an outline is data written by others: read in the same sandbox as vehicle files
+  local ok, g = sandbox.load(path, "outline file")
+  if not ok then error("vs.animation.load_geometry: " .. g, 2) end
   local ok2, e2 = pcall(M.check_geometry, g, path)
   if not ok2 then error("vs.animation.load_geometry: " .. tostring(e2), 2) end
   return g

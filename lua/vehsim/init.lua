@@ -49,6 +49,7 @@ function vs.route.named(name)
   end
   return named_routes[name]
 end
+vs.sandbox = require "vehsim.sandbox"   -- vs.sandbox.load(path, kind), vs.sandbox.limits
 vs.vehicle = require "vehsim.vehicle"   -- vs.vehicle(t), vs.vehicle.load(path)
 
 local simulation = require "vehsim.simulation"

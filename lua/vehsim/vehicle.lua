@@ -36,6 +36,7 @@
 -- copy; .characteristic gives a characteristic object (a copy). Reading an unknown field
 -- is an error, never nil.
 local core = require "vehsim.core"
+local sandbox = require "vehsim.sandbox"
 local C = core.vehicle
 
 local M = {}
@@ -642,52 +643,12 @@ function methods.save(v, path)
   end
 end
 
-local function copy(t)
-  local out = {}
-  for k, x in pairs(t) do out[k] = x end
-  return out
-end
-
--- A vehicle file is data: it sees math, string, table (copies) and vs.characteristic only.
-local function sandbox()
-  local ch = setmetatable(copy(core.characteristic), {
-    __call = function(self, ...) return self.new(...) end })
-  -- data, plus the harmless basics a table-building file may use; nothing
-  -- that reaches files, processes, other code or the real libraries
-  return { math = copy(math), string = copy(string), table = copy(table),
-           pairs = pairs, ipairs = ipairs, next = next, select = select, type = type,
-           tostring = tostring, tonumber = tonumber, error = error, assert = assert,
-           vs = { characteristic = ch } }
-end
-
--- A vehicle file may run at most this many Lua VM instructions (an endless loop is
--- refused, not waited for): 10^8, about a second, ten thousand times what a
--- real vehicle file needs. The count is checked every 1000 instructions by a
--- debug.sethook count hook on a coroutine of its own (the caller's hooks are
--- untouched). vs.vehicle.instruction_limit may be changed.
-M.instruction_limit = 1e8
-
-local function run_limited(chunk, path)
-  local co = coroutine.create(chunk)
-  local limit, used = M.instruction_limit, 0
-  debug.sethook(co, function()
-    used = used + 1000
-    if used > limit then
-      error(string.format("%s: the vehicle file ran for more than %.0f Lua instructions " ..
-                          "(an endless loop?); a vehicle file is data", path, limit), 0)
-    end
-  end, "", 1000)
-  return coroutine.resume(co)
-end
-
+-- A vehicle file is data: it runs in vehsim.sandbox (its own bounded Lua state:
+-- math, string, table and vs.characteristic only; limits in vs.sandbox.limits).
 function M.load(path)
   if type(path) ~= "string" then raise("vehicle.load: expected a file name, got " .. type_name(path)) end
-  local chunk, err = loadfile(path, "t", sandbox())
-  if not chunk then -- "path:line: ...", "cannot open path", or a binary chunk refused
-    raise(err:find(path, 1, true) and err or path .. ": " .. err)
-  end
-  local ok, t = run_limited(chunk, path)
-  if not ok then raise(tostring(t)) end -- the file's own "path:line: ..."
+  local ok, t = sandbox.load(path, "vehicle file")
+  if not ok then raise(t) end -- the file's own "path:line: ...", or the limit it hit
   if type(t) ~= "table" then
     raise(string.format("%s: a vehicle file returns a table, got %s", path, type_name(t)))
   end

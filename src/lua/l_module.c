@@ -40,7 +40,8 @@ int luaopen_vehsim_core(lua_State *L)
     } parts[] = {{"characteristic", vs_lua_open_charac}, {"route", vs_lua_open_route},
                  {"vehicle", vs_lua_open_vehicle},       {"run", vs_lua_open_run},
                  {"comfort", vs_lua_open_comfort},       {"spectrum", vs_lua_open_spectrum},
-                 {"optim", vs_lua_open_optim},           {"tyre", vs_lua_open_tyre}};
+                 {"optim", vs_lua_open_optim},           {"tyre", vs_lua_open_tyre},
+                 {"sandbox", vs_lua_open_sandbox}};
     for (size_t i = 0; i < sizeof parts / sizeof *parts; i++) {
         parts[i].open(L);
         lua_setfield(L, -2, parts[i].name);

@@ -44,6 +44,12 @@ void vs_lua_push_set_module_dir(lua_State *L)
     lua_pushcfunction(L, set_module_dir);
 }
 
+const char *vs_lua_module_dir(lua_State *L)
+{
+    lua_getfield(L, LUA_REGISTRYINDEX, MODULE_DIR_KEY);
+    return lua_tostring(L, -1);
+}
+
 void vs_lua_where(lua_State *L)
 {
     lua_Debug ar;

@@ -27,6 +27,9 @@ void vs_lua_where(lua_State *L);
  * modules live (dir/vehsim/NAME.lua). */
 void vs_lua_push_set_module_dir(lua_State *L);
 
+/* Push the folder set by core.set_module_dir (or nil) and return it as a string. */
+const char *vs_lua_module_dir(lua_State *L);
+
 /* Raise err as a Lua error, with the user's position in front. Never returns. */
 int vs_lua_raise(lua_State *L, const vs_error *err);
 
@@ -105,6 +108,9 @@ int vs_lua_open_tyre(lua_State *L);
  * "interrupted"). Calls nest; no Lua error may be raised in between. */
 void vs_lua_watch_signals(void);
 int vs_lua_unwatch_signals(void);
+
+/* Untrusted data files in a bounded Lua state of their own (l_sandbox.c). */
+int vs_lua_open_sandbox(lua_State *L);
 
 /* The C module "vehsim.core". */
 int luaopen_vehsim_core(lua_State *L);
