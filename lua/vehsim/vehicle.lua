@@ -54,6 +54,7 @@ end
 
 local function join(path, key)
   if type(key) ~= "string" then return string.format("%s[%s]", path, tostring(key)) end
+  key = core.key_shown(key) -- a 4-million-character key is shown by its start and length
   return path == "" and key or path .. "." .. key
 end
 
@@ -81,7 +82,7 @@ end
 -- " (did you mean damper?)" or " (fields: ...)"
 local function suggestion(key, allowed)
   local names = sorted_keys(allowed)
-  if type(key) == "string" then
+  if type(key) == "string" and #key <= core.key_compared_max then -- longer: no name is near
     local best, best_d
     for _, name in ipairs(names) do
       local d = distance(key:lower(), name)

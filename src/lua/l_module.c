@@ -33,6 +33,7 @@ int luaopen_vehsim_core(lua_State *L)
     lua_setfield(L, -2, "is_terminal");
     vs_lua_push_set_module_dir(L);
     lua_setfield(L, -2, "set_module_dir");
+    vs_lua_push_key_functions(L);
     /* one table per object type, each from its binding file */
     static const struct {
         const char *name;

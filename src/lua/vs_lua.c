@@ -82,13 +82,41 @@ int vs_lua_error(lua_State *L, const char *fmt, ...)
     return lua_error(L);
 }
 
+void vs_lua_push_key(lua_State *L, const char *key, size_t len)
+{
+    if (len <= VS_KEY_SHOWN_MAX) {
+        lua_pushlstring(L, key, len);
+        return;
+    }
+    lua_pushlstring(L, key, VS_KEY_SHOWN_MAX - 24);
+    lua_pushfstring(L, "... (%I characters)", (lua_Integer)len);
+    lua_concat(L, 2);
+}
+
+static int l_key_shown(lua_State *L)
+{
+    size_t len;
+    const char *key = luaL_checklstring(L, 1, &len);
+    vs_lua_push_key(L, key, len);
+    return 1;
+}
+
+void vs_lua_push_key_functions(lua_State *L)
+{
+    lua_pushcfunction(L, l_key_shown);
+    lua_setfield(L, -2, "key_shown");
+    lua_pushinteger(L, VS_KEY_SHOWN_MAX);
+    lua_setfield(L, -2, "key_compared_max");
+}
+
 void vs_lua_check_keys(lua_State *L, int index, const char *fn, const char *what,
                        const char *const *known)
 {
     index = lua_absindex(L, index);
     lua_pushnil(L);
     while (lua_next(L, index)) {
-        const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
+        size_t key_len = 0;
+        const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tolstring(L, -2, &key_len) : NULL;
         int ok = 0;
         for (int i = 0; key && known[i] && !ok; i++)
             ok = strcmp(key, known[i]) == 0;
@@ -100,8 +128,12 @@ void vs_lua_check_keys(lua_State *L, int index, const char *fn, const char *what
                 luaL_addstring(&b, known[i]);
             }
             luaL_pushresult(&b);
-            vs_lua_error(L, "%s: unknown %s '%s' (%ss: %s)", fn, what,
-                         key ? key : luaL_typename(L, -3), what, lua_tostring(L, -1));
+            if (key)
+                vs_lua_push_key(L, key, key_len);
+            else
+                lua_pushstring(L, luaL_typename(L, -3));
+            vs_lua_error(L, "%s: unknown %s '%s' (%ss: %s)", fn, what, lua_tostring(L, -1), what,
+                         lua_tostring(L, -2));
         }
         lua_pop(L, 1);
     }

@@ -39,6 +39,15 @@ int vs_lua_error(lua_State *L, const char *fmt, ...);
 /* Refuse any key of the table at `index` that is not in `known` (NULL-
  * terminated), a typo must never fall back to a default: "fn: unknown
  * option 'sped' (options: speed, dt, ...)"; `what` is "option" or "field". */
+/* A user's key as messages show it: whole up to VS_KEY_SHOWN_MAX characters,
+ * else its start and its length. Keys longer than that are never compared for
+ * a "did you mean" either (no field name is that long): the one cap on host
+ * work over an unknown key. core.key_shown(s), core.key_compared_max expose
+ * both to the Lua layer (vs_lua_push_key_functions adds them to a table). */
+#define VS_KEY_SHOWN_MAX 64
+void vs_lua_push_key(lua_State *L, const char *key, size_t len);
+void vs_lua_push_key_functions(lua_State *L);
+
 void vs_lua_check_keys(lua_State *L, int index, const char *fn, const char *what,
                        const char *const *known);
 

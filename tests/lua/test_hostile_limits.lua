@@ -231,6 +231,21 @@ good(cat, "a raised cap lets a long run start", function()
 end)
 row(cat, "vs.workers above the limit", function() vs.workers(5000) end, 1, "workers = 5000: give 1..1024")
 
+cat = "huge keys"
+local long = ("q"):rep(4e6)
+for _, case in ipairs {
+  { "a vehicle field", function() local t = dofile(vs.data_dir .. "/vehicles/demo4x4.lua"); t.body[long] = 1; vs.vehicle(t) end, "body.qqqq" },
+  { "an axle field", function() local t = dofile(vs.data_dir .. "/vehicles/demo4x4.lua"); t.axles[1][long .. "x"] = 1; vs.vehicle(t) end, "(4000001 characters)" },
+  { "a run option", function() vs.simulate(v, road, { [long] = 1 }) end, "unknown option 'qqqq" },
+  { "a near-miss 65 characters long", function() vs.simulate(v, road, { [("s"):rep(65)] = 1 }) end, "(65 characters)" },
+} do
+  row(cat, case[1], case[2], 0.5, case[3])
+  local _, err = pcall(case[2])
+  T.ok(#tostring(err) < 600, case[1] .. ": the message shows the key's start only (" .. #tostring(err) .. " characters)")
+end
+row(cat, "a short typo still gets its suggestion", function() local t = dofile(vs.data_dir .. "/vehicles/demo4x4.lua"); t.body.mas = t.body.mass; vs.vehicle(t) end, 0.5, "did you mean mass?")
+T.eq(vs.core.key_shown(("k"):rep(64)), ("k"):rep(64), "64 characters are shown whole")
+
 io.write("hostile-input table, second round (Lua):\n")
 for _, c in ipairs(order) do io.write(string.format("  %-32s %3d rows\n", c, counts[c])) end
 io.write(string.format("  %-32s %3d rows\n", "total", rows))
