@@ -157,6 +157,13 @@ vs_status vs_weight(const double *x, size_t n, double dt, vs_weighting w, double
             memmove(out, x, n * sizeof *out);
         return VS_OK;
     }
+    /* sampled below the weighting's high-pass corner f1, a record holds nothing the
+     * weighting passes: every measure would be 0 (a crest factor NaN), silently */
+    if (1.0 / (2.0 * dt) <= PARAMS[w].f1)
+        return vs_error_set(err, VS_ERR_INPUT,
+                            "dt = %g s: the record's Nyquist frequency %.3g Hz is below weighting "
+                            "%s's band (from %g Hz); nothing of the signal would pass", dt,
+                            1.0 / (2.0 * dt), PARAMS[w].name, PARAMS[w].f1);
     double pad = ceil(vs_weighting_settling_time(w, SETTLING_RATIO) / dt);
     if (pad > 1e9)
         return vs_error_set(err, VS_ERR_INPUT, "dt = %g s is too small for weighting %s (needs %.3g samples of padding)",

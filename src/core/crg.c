@@ -511,6 +511,15 @@ static int next_data_line(parser *p, size_t *pos, size_t *line, const char **s, 
     return 0;
 }
 
+/* True when no non-blank data line follows position pos. */
+static int last_data_line(const parser *p, size_t pos)
+{
+    for (; pos < p->len; pos++)
+        if (!strchr(" \t\r\n", p->buf[pos]))
+            return 0;
+    return 1;
+}
+
 /* Read text data into vals (rows x nch, row-major), growing it; nu_want = 0
  * means "as many rows as there are". */
 static vs_status read_text(parser *p, size_t nu_want, double **vals, size_t *nu_out)
@@ -555,6 +564,31 @@ static vs_status read_text(parser *p, size_t nu_want, double **vals, size_t *nu_
             st = fail_line(p, VS_ERR_FORMAT, line,
                            "more data rows than the %s given by reference_line_start_u/end_u/"
                            "increment%s", a, NULL);
+            goto out;
+        }
+        /* numbers are right-aligned in their fields: a short last field was cut
+         * (a '*' placeholder may be left-aligned, its blanks trimmed) */
+        if (n % w != 0 && !memchr(s + (fields - 1) * w, '*', n % w)) {
+            char a[96], b[64];
+            snprintf(a, sizeof a, "%zu characters (field %zu of %zu)", n % w, n / w + 1, fields);
+            snprintf(b, sizeof b, "%zu", w);
+            st = fail_line(p, VS_ERR_FORMAT, line, "data field: the last field has only %s, "
+                           "a field is %s characters wide (a truncated file?)", a, b);
+            goto out;
+        }
+        if (!p->is_long && fields < want && !last_data_line(p, pos)) {
+            char a[96];
+            snprintf(a, sizeof a, "%zu of %zu fields", fields, want);
+            st = fail_line(p, VS_ERR_FORMAT, line, "data record: %s; only the last record may "
+                           "be short%s", a, NULL);
+            goto out;
+        }
+        if (!nu_want && pos >= p->len && p->buf[p->len - 1] != '\n') {
+            /* without reference_line_end_u the row count cannot be checked: a file
+             * whose data stops mid-line was cut, and how much is missing is unknown */
+            st = fail_line(p, VS_ERR_FORMAT, line, "data: the file ends in the middle of a line "
+                           "and gives no reference_line_end_u to count the rows against (a "
+                           "truncated file?)%s%s", "", NULL);
             goto out;
         }
         if (p->is_long ? fields != want : fields > want) {

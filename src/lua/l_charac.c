@@ -26,7 +26,7 @@ static int charac_new(lua_State *L)
     luaL_checktype(L, 1, LUA_TTABLE);
     const char *what = "characteristic";
     if (lua_getfield(L, 1, "name") == LUA_TSTRING)
-        what = lua_tostring(L, -1); /* kept alive on the stack */
+        what = vs_lua_check_text(L, -1, "characteristic.name"); /* kept alive on the stack */
     double x[6], c[6];
     vs_lua_check_numbers(L, 1, "x", x, 6, what);
     vs_lua_check_numbers(L, 1, "c", c, 6, what);

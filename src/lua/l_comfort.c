@@ -41,7 +41,7 @@ static vs_weighting check_weighting(lua_State *L, int arg, const char *fname)
                      luaL_typename(L, arg));
     vs_weighting w;
     vs_error err;
-    if (vs_weighting_parse(lua_tostring(L, arg), &w, &err) != VS_OK)
+    if (vs_weighting_parse(vs_lua_check_text(L, arg, "weighting"), &w, &err) != VS_OK)
         vs_lua_error(L, "bad argument #%d to '%s' (%s)", arg, fname, err.message);
     return w;
 }
@@ -89,36 +89,52 @@ static int l_weight(lua_State *L)
     return 1;
 }
 
+/* A measure of the weighted record a[0..n): finite, or an error saying why (a
+ * record of 1e100 m/s² overflows a VDV's fourth powers; a zero record has no
+ * crest factor) — never a NaN or inf handed back as a number. */
+static int push_measure(lua_State *L, const char *fname, double value, const double *a, size_t n)
+{
+    if (isfinite(value)) {
+        lua_pushnumber(L, value);
+        return 1;
+    }
+    double peak = vs_comfort_peak(a, n);
+    char msg[200];
+    if (peak == 0)
+        snprintf(msg, sizeof msg, "%s: the (weighted) signal is zero everywhere: %s is undefined",
+                 fname, fname);
+    else
+        snprintf(msg, sizeof msg, "%s: the result overflows a double (the weighted signal reaches "
+                 "%g): give the samples in sensible units", fname, peak);
+    return vs_lua_error(L, "%s", msg);
+}
+
 static int l_rms(lua_State *L)
 {
     size_t n;
     double dt, *a = weighted_record(L, "rms", &n, &dt);
-    lua_pushnumber(L, vs_comfort_rms(a, n));
-    return 1;
+    return push_measure(L, "rms", vs_comfort_rms(a, n), a, n);
 }
 
 static int l_vdv(lua_State *L)
 {
     size_t n;
     double dt, *a = weighted_record(L, "vdv", &n, &dt);
-    lua_pushnumber(L, vs_comfort_vdv(a, n, dt));
-    return 1;
+    return push_measure(L, "vdv", vs_comfort_vdv(a, n, dt), a, n);
 }
 
 static int l_crest(lua_State *L)
 {
     size_t n;
     double dt, *a = weighted_record(L, "crest", &n, &dt);
-    lua_pushnumber(L, vs_comfort_crest(a, n));
-    return 1;
+    return push_measure(L, "crest", vs_comfort_crest(a, n), a, n);
 }
 
 static int l_peak(lua_State *L)
 {
     size_t n;
     double dt, *a = weighted_record(L, "peak", &n, &dt);
-    lua_pushnumber(L, vs_comfort_peak(a, n));
-    return 1;
+    return push_measure(L, "peak", vs_comfort_peak(a, n), a, n);
 }
 
 static void running_options(lua_State *L, int arg, const char *fname, double *tau, vs_running *kind)
@@ -133,7 +149,7 @@ static void running_options(lua_State *L, int arg, const char *fname, double *ta
     *tau = vs_lua_opt_number_field(L, arg, "tau", 1.0, fname);
     int t = lua_getfield(L, arg, "integration");
     if (t != LUA_TNIL) {
-        const char *s = lua_tostring(L, -1);
+        const char *s = t == LUA_TSTRING ? vs_lua_check_text(L, -1, "integration") : NULL;
         if (t == LUA_TSTRING && strcmp(s, "exponential") == 0)
             *kind = VS_RUNNING_EXPONENTIAL;
         else if (t == LUA_TSTRING && strcmp(s, "linear") == 0)
@@ -257,7 +273,7 @@ static const char *string_option(lua_State *L, int arg, const char *key, const c
     int t = lua_getfield(L, arg, key);
     const char *s = dflt;
     if (t == LUA_TSTRING)
-        s = lua_tostring(L, -1); /* the options table keeps it alive */
+        s = vs_lua_check_text(L, -1, key); /* the options table keeps it alive */
     else if (t != LUA_TNIL)
         vs_lua_error(L, "%s: option '%s' must be a string, got %s", fname, key, luaL_typename(L, -1));
     lua_pop(L, 1);

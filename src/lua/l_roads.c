@@ -56,8 +56,12 @@ static void read_options(lua_State *L, const char *fn, const option_spec *specs,
                 luaL_addstring(&b, extra[i]);
             }
             luaL_pushresult(&b);
-            vs_lua_error(L, "%s: unknown option '%s' (options: %s)", fn,
-                         key ? key : luaL_typename(L, -3), lua_tostring(L, -1));
+            if (key)
+                vs_lua_push_key(L, key, lua_rawlen(L, -3));
+            else
+                lua_pushstring(L, luaL_typename(L, -3));
+            vs_lua_error(L, "%s: unknown option '%s' (options: %s)", fn, lua_tostring(L, -1),
+                         lua_tostring(L, -2));
         }
         lua_pop(L, 1);
     }
@@ -199,7 +203,7 @@ static int road_iso8608(lua_State *L)
     int has_class = !lua_isnil(L, -1);
     if (has_class == (v[0] != 0.0))
         return vs_lua_error(L, "iso8608: give either class = \"A\"..\"H\" or gd = G_d(n0) in m^3");
-    if (has_class && vs_iso8608_class_gd(luaL_checkstring(L, -1), &prm.gd_n0, &err) != VS_OK)
+    if (has_class && vs_iso8608_class_gd(vs_lua_check_text(L, -1, "iso8608: class"), &prm.gd_n0, &err) != VS_OK)
         return vs_lua_raise(L, &err);
     lua_pop(L, 1);
     vs_profile p;
@@ -242,7 +246,7 @@ static int road_concat(lua_State *L)
  * results equal crgEvaluv2z's; absolute = true keeps the file's elevation. */
 static int road_crg(lua_State *L)
 {
-    const char *path = luaL_checkstring(L, 1);
+    const char *path = vs_lua_check_text(L, 1, "crg: path");
     double v1 = 0, v2 = 0;
     int mean = 0, absolute = 0;
     if (!lua_isnoneornil(L, 2)) {
@@ -250,8 +254,11 @@ static int road_crg(lua_State *L)
         lua_pushnil(L);
         while (lua_next(L, 2)) {
             const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
-            if (strcmp(key, "v") != 0 && strcmp(key, "absolute") != 0)
-                return vs_lua_error(L, "crg: unknown option '%s' (options: v, absolute)", key);
+            if (strcmp(key, "v") != 0 && strcmp(key, "absolute") != 0) {
+                vs_lua_push_key(L, key, strlen(key));
+                return vs_lua_error(L, "crg: unknown option '%s' (options: v, absolute)",
+                                    lua_tostring(L, -1));
+            }
             lua_pop(L, 1);
         }
         int t = lua_getfield(L, 2, "v");

@@ -74,7 +74,7 @@ static int route_new(lua_State *L)
 
 static int route_load(lua_State *L)
 {
-    const char *path = luaL_checkstring(L, 1);
+    const char *path = vs_lua_check_text(L, 1, "route.load: path");
     vs_route_duplicates dup = check_duplicates_option(L, 2);
     vs_profile p;
     vs_error err;

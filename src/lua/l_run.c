@@ -96,7 +96,7 @@ static void read_sim_options(lua_State *L, int index, const vs_vehicle *v, vs_si
     o->t_end = number_field(L, index, "t_end", o->t_end);
     o->max_memory_mb = number_field(L, index, "max_memory_mb", o->max_memory_mb);
     if (lua_getfield(L, index, "tyre") != LUA_TNIL) {
-        const char *tyre = lua_tostring(L, -1);
+        const char *tyre = lua_type(L, -1) == LUA_TSTRING ? vs_lua_check_text(L, -1, "simulate: tyre") : NULL;
         if (tyre && strcmp(tyre, "point") == 0)
             o->tyre = VS_TYRE_POINT;
         else if (tyre && strcmp(tyre, "sector") == 0)
@@ -107,10 +107,10 @@ static void read_sim_options(lua_State *L, int index, const vs_vehicle *v, vs_si
     }
     lua_pop(L, 1);
     if (lua_getfield(L, index, "equilibrium") != LUA_TNIL)
-        o->equilibrium = check_equilibrium_option(L, luaL_checkstring(L, -1));
+        o->equilibrium = check_equilibrium_option(L, vs_lua_check_text(L, -1, "simulate: equilibrium"));
     lua_pop(L, 1);
     if (lua_getfield(L, index, "wheel_equation") != LUA_TNIL) {
-        const char *w = lua_tostring(L, -1);
+        const char *w = lua_type(L, -1) == LUA_TSTRING ? vs_lua_check_text(L, -1, "simulate: wheel_equation") : NULL;
         if (w && strcmp(w, "corrected") == 0)
             o->wheel_equation = VS_WHEEL_CORRECTED;
         else if (w && strcmp(w, "thesis") == 0)
@@ -371,7 +371,7 @@ static int l_equilibrium(lua_State *L)
     const vs_vehicle *v = vs_lua_check_vehicle(L, 1);
     vs_equilibrium_option opt = VS_EQ_EQUAL_SPRINGS_RESET;
     if (!lua_isnoneornil(L, 2))
-        opt = check_equilibrium_option(L, luaL_checkstring(L, 2));
+        opt = check_equilibrium_option(L, vs_lua_check_text(L, 2, "equilibrium: option"));
     const vs_route *route = lua_isnoneornil(L, 3) ? NULL : vs_lua_check_route(L, 3);
     vs_model m;
     vs_equilibrium_result res;
@@ -385,7 +385,7 @@ static int l_equilibrium(lua_State *L)
 
 static int channel_or_error(lua_State *L, const vs_run *r, int arg)
 {
-    const char *name = luaL_checkstring(L, arg);
+    const char *name = vs_lua_check_text(L, arg, "channel");
     int k = vs_run_channel_index(r, name);
     if (k < 0)
         vs_lua_error(L, "no channel '%s' in this run (see run:channels())", name);

@@ -497,8 +497,8 @@ static int failed(lua_State *L, sandbox *sb, int status, const char *path, const
 
 static int l_run(lua_State *L)
 {
-    const char *path = luaL_checkstring(L, 1);
-    const char *kind = luaL_checkstring(L, 2);
+    const char *path = vs_lua_check_text(L, 1, "sandbox: path");
+    const char *kind = vs_lua_check_text(L, 2, "sandbox: kind");
     luaL_checktype(L, 3, LUA_TTABLE);
     double instructions = limit_field(L, 3, "instructions", 1e3, 1e15);
     double seconds = limit_field(L, 3, "seconds", 1e-3, 1e6);

@@ -75,6 +75,12 @@ static vs_status read_string(lua_State *L, int t, const char *key, char *out, si
     }
     size_t len;
     const char *s = lua_tolstring(L, -1, &len);
+    int nul = vs_lua_nul_at(s, len);
+    if (nul >= 0) {
+        lua_pop(L, 1);
+        return vs_error_set(err, VS_ERR_INPUT, "%s%s: the string holds a NUL byte at position %d "
+                            "(names are text without NUL)", path, key, nul + 1);
+    }
     if (len >= size) {
         lua_pop(L, 1);
         return vs_error_set(err, VS_ERR_INPUT, "%s%s = \"%.20s...\": at most %d characters", path,
@@ -381,7 +387,7 @@ static vs_param check_param(lua_State *L, const vs_vehicle *v, int index)
             vs_lua_error(L, "legacy parameter %f: the numbers are integers 1 to 255", x);
         s = vs_vehicle_param_legacy(v, (int)x, &p, &err);
     } else if (lua_type(L, index) == LUA_TSTRING) {
-        s = vs_vehicle_param_find(v, lua_tostring(L, index), &p, &err);
+        s = vs_vehicle_param_find(v, vs_lua_check_text(L, index, "vehicle parameter"), &p, &err);
     } else {
         vs_lua_error(L, "vehicle parameter: expected a path or a legacy number, got %s",
                      luaL_typename(L, index));

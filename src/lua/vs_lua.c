@@ -109,6 +109,24 @@ void vs_lua_push_key_functions(lua_State *L)
     lua_setfield(L, -2, "key_compared_max");
 }
 
+int vs_lua_nul_at(const char *s, size_t len)
+{
+    const char *nul = memchr(s, '\0', len);
+    return nul ? (int)(nul - s) : -1;
+}
+
+const char *vs_lua_check_text(lua_State *L, int index, const char *what)
+{
+    size_t len;
+    const char *s = luaL_checklstring(L, index, &len);
+    int at = vs_lua_nul_at(s, len);
+    if (at >= 0)
+        vs_lua_error(L, "%s: the string holds a NUL byte at position %d of %d (C would cut it "
+                     "there; names, paths and channels are text without NUL)", what, at + 1,
+                     (int)len);
+    return s;
+}
+
 void vs_lua_check_keys(lua_State *L, int index, const char *fn, const char *what,
                        const char *const *known)
 {

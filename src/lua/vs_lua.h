@@ -36,6 +36,13 @@ int vs_lua_raise(lua_State *L, const vs_error *err);
 /* luaL_error with the user's position (see vs_lua_where). Never returns. */
 int vs_lua_error(lua_State *L, const char *fmt, ...);
 
+/* The string at `index` for C (luaL_checklstring), refused when it holds a
+ * NUL byte: C would silently cut "a.txt\0.crg" to "a.txt". Every name, path,
+ * channel and keyword the bindings hand to the core goes through it;
+ * vs_lua_nul_at is the same test as a value (position, or -1). */
+const char *vs_lua_check_text(lua_State *L, int index, const char *what);
+int vs_lua_nul_at(const char *s, size_t len);
+
 /* Refuse any key of the table at `index` that is not in `known` (NULL-
  * terminated), a typo must never fall back to a default: "fn: unknown
  * option 'sped' (options: speed, dt, ...)"; `what` is "option" or "field". */

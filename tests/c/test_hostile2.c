@@ -8,6 +8,7 @@
  * tests/lua/test_hostile_limits.lua, the signals test tests/cli/test_hostile_signals.sh. */
 #define _POSIX_C_SOURCE 200809L
 #include "check.h"
+#include "crg.h"
 #include "interrupt.h"
 #include "pool.h"
 #include "run.h"
@@ -221,8 +222,64 @@ static void test_interrupt(void)
     rows += 2;
 }
 
+/* ---- truncated text OpenCRG files -------------------------------------------------- */
+
+#define HEAD "$ROAD_CRG\nREFERENCE_LINE_INCREMENT = 1.0\nLONG_SECTION_V_INCREMENT = 1.0\n"
+#define LRFI "$KD_DEFINITION\n#:LRFI\nD:long section 1,m\nD:long section 2,m\n$$$$\n"
+#define KRFI "$KD_DEFINITION\n#:KRFI\nD:long section 1,m\nD:long section 2,m\n$$$$\n"
+#define ROW " 1.0000000 2.0000000\n"
+
+static void test_crg_truncated(void)
+{
+    static const struct { const char *name, *text, *f1; } bad[] = {
+        /* cut inside the last field: "2.00" would have been read as 2.00 */
+        {"cut_field.crg", HEAD LRFI ROW ROW ROW " 1.0000000 2.00", "last field has only 5 characters"},
+        {"cut_field_nl.crg", HEAD LRFI ROW ROW ROW " 1.0000000   2\n", "last field has only 4 characters (field 2 of 2)"},
+        {"cut_first_field.crg", HEAD LRFI ROW ROW ROW "   1.0", "last field has only 6"},
+        /* cut at a field boundary with no end_u: the count cannot be checked */
+        {"cut_row.crg", HEAD LRFI ROW ROW ROW " 1.0000000", "ends in the middle of a line"},
+        {"cut_kernel.crg", HEAD KRFI " 1.0000000 2.0000000 1.0000000 2.0000000 1.0000000 2.0000000 "
+                           "1.0000000 2.0000000\n 1.0000000 2.0000000", "ends in the middle of a line"},
+        /* a short record in the middle of kernel data shifts every value after it */
+        {"short_record.crg", HEAD KRFI " 1.0000000 2.0000000\n 1.0000000 2.0000000 1.0000000 "
+                             "2.0000000\n", "only the last record may be short"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        vs_crg *g = NULL;
+        vs_error e = {0};
+        vs_status st = vs_crg_parse(bad[i].text, strlen(bad[i].text), bad[i].name, &g, &e);
+        CHECK(st == VS_ERR_FORMAT);
+        CHECK_CONTAINS(e.message, bad[i].name);
+        CHECK_CONTAINS(e.message, "line ");
+        CHECK_CONTAINS(e.message, bad[i].f1);
+        if (st == VS_OK)
+            vs_crg_free(g);
+        rows++;
+    }
+    /* complete files still load: with and without a final newline when end_u
+     * counts the rows, placeholders left-aligned, a short last kernel record */
+    static const char *const good[] = {
+        HEAD LRFI ROW ROW ROW,
+        HEAD "REFERENCE_LINE_END_U = 2.0\n" LRFI ROW ROW " 1.0000000 2.0000000",
+        HEAD LRFI ROW ROW " 1.0000000 *\n",
+        HEAD KRFI " 1.0000000 2.0000000 1.0000000 2.0000000 1.0000000 2.0000000 1.0000000 "
+                  "2.0000000\n 1.0000000 2.0000000\n",
+    };
+    for (size_t i = 0; i < sizeof good / sizeof good[0]; i++) {
+        vs_crg *g = NULL;
+        vs_error e = {0};
+        vs_status st = vs_crg_parse(good[i], strlen(good[i]), "good.crg", &g, &e);
+        CHECK(st == VS_OK);
+        if (st != VS_OK)
+            fprintf(stderr, "  good CRG %zu: %s\n", i + 1, e.message);
+        vs_crg_free(g);
+        rows++;
+    }
+}
+
 int main(void)
 {
+    test_crg_truncated();
     test_negative_slopes();
     test_speed_and_memory();
     test_interrupt();

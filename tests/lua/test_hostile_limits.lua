@@ -246,6 +246,39 @@ end
 row(cat, "a short typo still gets its suggestion", function() local t = dofile(vs.data_dir .. "/vehicles/demo4x4.lua"); t.body.mas = t.body.mass; vs.vehicle(t) end, 0.5, "did you mean mass?")
 T.eq(vs.core.key_shown(("k"):rep(64)), ("k"):rep(64), "64 characters are shown whole")
 
+cat = "NUL bytes"
+local demo_path = vs.data_dir .. "/vehicles/demo4x4.lua"
+local run = vs.simulate(v, nil, { speed = 0, t_end = 0.1 })
+local nul_rows = {
+  { "a route path", function() vs.route.load(vs.data_dir .. "/routes/x.txt\0.crg") end, "route.load: path: the string holds a NUL byte at position" },
+  { "a CRG path", function() vs.route.crg(vs.data_dir .. "/data/roads/belgian_block.crg\0x") end, "crg: path: the string holds a NUL byte" },
+  { "a vehicle file path", function() vs.vehicle.load(demo_path .. "\0.bak") end, "sandbox: path: the string holds a NUL byte" },
+  { "a vehicle name", function() local t = dofile(demo_path); t.name = "demo\0evil"; vs.vehicle(t) end, "name: the string holds a NUL byte at position 5" },
+  { "a point name", function() local t = dofile(demo_path); t.points[1].name = "dr\0iver"; vs.vehicle(t) end, "points[1].name = \"dr\\0iver\": a point name is a word" },
+  { "a channel name", function() run:channel "cg.az\0junk" end, "channel: the string holds a NUL byte at position 6 of 10" },
+  { "a statistic's channel", function() run:rms "cg.az\0" end, "NUL byte" },
+  { "a parameter path", function() v:get "body.mass\0x" end, "vehicle parameter: the string holds a NUL byte" },
+  { "a tyre model", function() vs.simulate(v, nil, { speed = 0, tyre = "point\0x" }) end, "simulate: tyre: the string holds a NUL byte" },
+  { "an equilibrium option", function() vs.simulate(v, nil, { speed = 0, equilibrium = "none\0" }) end, "simulate: equilibrium: the string holds a NUL byte" },
+  { "a weighting", function() vs.comfort.rms({ 1, 2, 3 }, 0.01, "Wk\0") end, "weighting: the string holds a NUL byte" },
+  { "a characteristic name", function() vs.characteristic{ x = { -3, -2, -1, 1, 2, 3 }, c = { 1, 1, 1, 1, 1, 1 }, name = "d\0" } end, "characteristic.name: the string holds a NUL byte" },
+}
+for _, r in ipairs(nul_rows) do row(cat, r[1], r[2], 1, r[3]) end
+
+cat = "comfort measures"
+local sig = {}
+for i = 1, 200 do sig[i] = math.sin(i / 3) end
+for _, w in ipairs { "Wk", "Wb", "Wd", "Wf" } do
+  row(cat, "crest, dt = 1e300, " .. w, function() vs.comfort.crest(sig, 1e300, w) end, 1, "dt = 1e+300 s: the record's Nyquist frequency", "nothing of the signal would pass")
+end
+row(cat, "crest of a zero signal", function() vs.comfort.crest({ 0, 0, 0, 0 }, 0.01) end, 1, "crest: the (weighted) signal is zero everywhere")
+row(cat, "vdv overflowing", function() vs.comfort.vdv({ 1e100, 1 }, 0.01) end, 1, "vdv: the result overflows", "1e+100")
+row(cat, "rms overflowing", function() vs.comfort.rms({ 1e200, -1e200 }, 0.01) end, 1, "rms: the result overflows")
+good(cat, "ordinary records still measure", function()
+  local c = vs.comfort.crest(sig, 0.01, "Wk")
+  assert(c > 1 and c < 3, "crest " .. c) -- a sine's crest factor is sqrt(2); weighting keeps it near
+end)
+
 io.write("hostile-input table, second round (Lua):\n")
 for _, c in ipairs(order) do io.write(string.format("  %-32s %3d rows\n", c, counts[c])) end
 io.write(string.format("  %-32s %3d rows\n", "total", rows))
