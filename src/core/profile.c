@@ -8,6 +8,7 @@ vs_status vs_profile_alloc(vs_profile *p, size_t n, vs_error *err)
     p->n = 0;
     p->x = NULL;
     p->y = NULL;
+    p->line = NULL;
     if (n == 0)
         return VS_OK;
     double *x = malloc(n * sizeof *x), *y = malloc(n * sizeof *y);
@@ -28,6 +29,8 @@ void vs_profile_free(vs_profile *p)
         return;
     free(p->x);
     free(p->y);
+    free(p->line);
     p->n = 0;
     p->x = p->y = NULL;
+    p->line = NULL;
 }

@@ -14,6 +14,7 @@ typedef struct vs_profile {
     size_t n;    /* number of points                    */
     double *x;   /* longitudinal position, m            */
     double *y;   /* height, m (up +)                    */
+    size_t *line; /* source line of each point (text files, for messages), or NULL */
 } vs_profile;
 
 /* Allocate n points (contents undefined). On failure p is left empty. */

@@ -63,8 +63,72 @@ static vs_status spline_solve(vs_route *r, vs_error *err)
     return VS_OK;
 }
 
-vs_status vs_route_new(vs_route **out, const double *x, const double *y, size_t n,
-                       vs_route_duplicates dup, const char *what, vs_error *err)
+/* The spline on interval i at t = x - x[i] in [0, h] (the form of MODEL.md's road). */
+static double spline_at(const vs_route *r, size_t i, double t)
+{
+    double h = r->x[i + 1] - r->x[i], a = h - t, m0 = r->m[i], m1 = r->m[i + 1];
+    return m0 * a * a * a / (6 * h) + m1 * t * t * t / (6 * h) + (r->y[i] / h - m0 * h / 6) * a +
+           (r->y[i + 1] / h - m1 * h / 6) * t;
+}
+
+/* How far the spline leaves the data's height range [ymin, ymax] (m, >= 0) and
+ * where: its extremes on each interval are at the ends or at the roots of S',
+ * a quadratic A t² + B t + C. Points packed far closer than their neighbours
+ * with a height change between them (a nudged duplicate, a 1 µm "step") make a
+ * natural spline swing by metres; the data never does. */
+static void spline_overshoot(vs_route *r)
+{
+    double ymin = r->y[0], ymax = r->y[0];
+    for (size_t i = 1; i < r->n; i++) {
+        ymin = fmin(ymin, r->y[i]);
+        ymax = fmax(ymax, r->y[i]);
+    }
+    r->overshoot = 0;
+    r->overshoot_x = r->x[0];
+    r->overshoot_y = r->y[0];
+    for (size_t i = 0; i + 1 < r->n; i++) {
+        double h = r->x[i + 1] - r->x[i], m0 = r->m[i], m1 = r->m[i + 1];
+        double A = (m1 - m0) / (2 * h), B = m0,
+               C = -m0 * h / 2 + (r->y[i + 1] - r->y[i]) / h - (m1 - m0) * h / 6;
+        double t[2];
+        int k = 0;
+        if (fabs(A) * h < 1e-12 * (fabs(B) + 1e-300)) {
+            if (B != 0)
+                t[k++] = -C / B;
+        } else {
+            double disc = B * B - 4 * A * C;
+            if (disc >= 0) {
+                t[k++] = (-B + sqrt(disc)) / (2 * A);
+                t[k++] = (-B - sqrt(disc)) / (2 * A);
+            }
+        }
+        for (int j = 0; j < k; j++) {
+            if (!(t[j] > 0 && t[j] < h))
+                continue;
+            double s = spline_at(r, i, t[j]);
+            double beyond = s > ymax ? s - ymax : s < ymin ? ymin - s : 0;
+            if (beyond > r->overshoot) {
+                r->overshoot = beyond;
+                r->overshoot_x = r->x[i] + t[j];
+                r->overshoot_y = s;
+            }
+        }
+    }
+    r->range_min = ymin;
+    r->range_max = ymax;
+}
+
+/* "line 12" of a text file, else "point 3" of the input. */
+static void point_name(char *buf, size_t size, const size_t *line, size_t order)
+{
+    if (line)
+        snprintf(buf, size, "line %zu", line[order]);
+    else
+        snprintf(buf, size, "point %zu", order + 1);
+}
+
+static vs_status route_build(vs_route **out, const double *x, const double *y, const size_t *line,
+                             size_t n, vs_route_duplicates dup, const char *what, vs_error *err)
 {
     *out = NULL;
     if (!what)
@@ -98,19 +162,29 @@ vs_status vs_route_new(vs_route **out, const double *x, const double *y, size_t 
         pts[i] = (route_point){x[i], y[i], i};
     qsort(pts, n, sizeof *pts, point_compare);
 
-    r->n = n;
+    size_t kept = 0;
     for (size_t i = 0; i < n; i++) {
         double xi = pts[i].x;
-        if (i > 0 && !(xi > r->x[i - 1])) {
+        if (kept > 0 && pts[i].x == pts[i - 1].x && pts[i].y == r->y[kept - 1]) {
+            r->merged++; /* the same point given twice: one point */
+            continue;
+        }
+        if (kept > 0 && !(xi > r->x[kept - 1])) {
             if (dup == VS_ROUTE_REFUSE) {
+                char a[48], b[48];
+                point_name(a, sizeof a, line, pts[i - 1].order);
+                point_name(b, sizeof b, line, pts[i].order);
                 vs_status s = vs_error_set(err, VS_ERR_INPUT,
-                                           "%s: x = %g appears more than once (points %zu and %zu)",
-                                           what, xi, pts[i - 1].order + 1, pts[i].order + 1);
+                                           "%s: x = %g appears more than once with different "
+                                           "heights, y = %g (%s) and y = %g (%s): a road has one "
+                                           "height at each x (duplicates = \"nudge\" moves the "
+                                           "repeat 1 µm forward, at the cost of a wild spline)",
+                                           what, xi, r->y[kept - 1], a, pts[i].y, b);
                 free(pts);
                 vs_route_free(r);
                 return s;
             }
-            double prev = r->x[i - 1];
+            double prev = r->x[kept - 1];
             xi = prev + VS_ROUTE_NUDGE_REL * fmax(1.0, fabs(prev));
             if (i + 1 < n && !(xi < pts[i + 1].x) && pts[i + 1].x != pts[i].x) {
                 vs_status s = vs_error_set(err, VS_ERR_INPUT,
@@ -123,13 +197,31 @@ vs_status vs_route_new(vs_route **out, const double *x, const double *y, size_t 
             }
             r->nudged++;
         }
-        r->x[i] = xi;
-        r->y[i] = pts[i].y;
+        r->x[kept] = xi;
+        r->y[kept] = pts[i].y;
+        kept++;
     }
     free(pts);
+    r->n = kept;
+    if (kept < 3) {
+        vs_route_free(r);
+        return vs_error_set(err, VS_ERR_INPUT, "%s: %zu distinct point%s (after merging repeats), "
+                            "a road needs at least 3", what, kept, kept == 1 ? "" : "s");
+    }
     vs_status s = spline_solve(r, err);
     if (s != VS_OK) {
         vs_error_prefix(err, "%s: ", what);
+        vs_route_free(r);
+        return s;
+    }
+    spline_overshoot(r);
+    if (vs_route_wild(r) && dup == VS_ROUTE_REFUSE) {
+        s = vs_error_set(err, VS_ERR_INPUT,
+                         "%s: the spline through the points swings to y = %.4g m at x = %.6g, "
+                         "%.3g m beyond the data's heights [%.4g, %.4g] m: the data holds no such "
+                         "height (a step or bump needs points around it at an even spacing, "
+                         "not a jump between far and near points)", what, r->overshoot_y, r->overshoot_x,
+                         r->overshoot, r->range_min, r->range_max);
         vs_route_free(r);
         return s;
     }
@@ -137,10 +229,21 @@ vs_status vs_route_new(vs_route **out, const double *x, const double *y, size_t 
     return VS_OK;
 }
 
+int vs_route_wild(const vs_route *r)
+{
+    return r->overshoot > VS_ROUTE_OVERSHOOT_REL * fmax(r->range_max - r->range_min, 1e-3);
+}
+
+vs_status vs_route_new(vs_route **out, const double *x, const double *y, size_t n,
+                       vs_route_duplicates dup, const char *what, vs_error *err)
+{
+    return route_build(out, x, y, NULL, n, dup, what, err);
+}
+
 vs_status vs_route_from_profile(vs_route **out, const vs_profile *p,
                                 vs_route_duplicates dup, const char *what, vs_error *err)
 {
-    return vs_route_new(out, p->x, p->y, p->n, dup, what, err);
+    return route_build(out, p->x, p->y, p->line, p->n, dup, what, err);
 }
 
 void vs_route_free(vs_route *r)
@@ -458,8 +561,10 @@ vs_status vs_profile_parse_text(const char *buf, size_t len, const char *name,
 {
     out->n = 0;
     out->x = out->y = NULL;
+    out->line = NULL;
     size_t cap = 0, n = 0, line_no = 0;
     double *xs = NULL, *ys = NULL;
+    size_t *ls = NULL;
     const char *p = buf, *end = buf + len;
     while (p < end) {
         const char *line = p, *eol = memchr(p, '\n', (size_t)(end - p));
@@ -486,6 +591,7 @@ vs_status vs_profile_parse_text(const char *buf, size_t len, const char *name,
                 line_excerpt(shown, sizeof shown, line, eol);
                 free(xs);
                 free(ys);
+                free(ls);
                 return vs_error_set(err, VS_ERR_FORMAT,
                                     "%s:%zu: expected two numbers \"x y\" or \"x,y\", got \"%s\"",
                                     name, line_no, shown);
@@ -498,15 +604,20 @@ vs_status vs_profile_parse_text(const char *buf, size_t len, const char *name,
                 double *ny = nx ? realloc(ys, ncap * sizeof *ny) : NULL;
                 if (ny)
                     ys = ny;
-                if (!nx || !ny) {
+                size_t *nl = ny ? realloc(ls, ncap * sizeof *nl) : NULL;
+                if (nl)
+                    ls = nl;
+                if (!nx || !ny || !nl) {
                     free(xs);
                     free(ys);
+                    free(ls);
                     return vs_error_set(err, VS_ERR_MEMORY, "%s:%zu: out of memory", name, line_no);
                 }
                 cap = ncap;
             }
             xs[n] = vx;
             ys[n] = vy;
+            ls[n] = line_no;
             n++;
         }
         p = eol + 1;
@@ -514,12 +625,14 @@ vs_status vs_profile_parse_text(const char *buf, size_t len, const char *name,
     if (n == 0) {
         free(xs);
         free(ys);
+        free(ls);
         return vs_error_set(err, VS_ERR_FORMAT, "%s: no road points found (expected \"x y\" lines)",
                             name);
     }
     out->n = n;
     out->x = xs;
     out->y = ys;
+    out->line = ls;
     return VS_OK;
 }
 
@@ -527,6 +640,7 @@ vs_status vs_profile_read_text(const char *path, vs_profile *out, vs_error *err)
 {
     out->n = 0;
     out->x = out->y = NULL;
+    out->line = NULL;
     FILE *f = fopen(path, "rb");
     if (!f)
         return vs_error_set(err, VS_ERR_IO, "cannot open road file '%s': %s", path, strerror(errno));

@@ -23,17 +23,31 @@ typedef struct vs_route {
     double *m;   /* spline second derivatives at the points  */
     double *top; /* per interval: an upper bound of the spline on it */
     size_t nudged; /* how many duplicate abscissas were moved  */
+    size_t merged; /* how many repeated points (same x, same height) were dropped */
+    double range_min, range_max; /* the data's heights, m */
+    double overshoot;    /* how far the spline leaves [range_min, range_max], m */
+    double overshoot_x, overshoot_y; /* where, and the spline's height there */
 } vs_route;
 
 typedef struct vs_route_cursor {
     size_t i;    /* index of the interval [x[i], x[i+1]] found last */
 } vs_route_cursor;
 
-/* What to do with equal abscissas after sorting. */
+/* What to do with equal abscissas after sorting. A repeat with the same height
+ * is merged in either case (one point given twice). */
 typedef enum vs_route_duplicates {
-    VS_ROUTE_NUDGE,  /* move each repeat a little forward, as Vehsim2d's editor did */
-    VS_ROUTE_REFUSE  /* report the first repeat as an input error                  */
+    VS_ROUTE_NUDGE,  /* move each repeat a little forward, as Vehsim2d's editor did;
+                      * the spline may then swing wildly: see vs_route_wild        */
+    VS_ROUTE_REFUSE  /* a repeat with another height is an input error naming both
+                      * (lines of a text file), and so is a wild spline          */
 } vs_route_duplicates;
+
+/* A spline is wild when it leaves the data's height range by more than this
+ * fraction of the range (at least 1 mm of range): a 0.01 mm step nudged apart
+ * swings by 8.5 cm, a 5 cm kerb by 425 m. Measured and generated roads stay
+ * within a few per cent. */
+#define VS_ROUTE_OVERSHOOT_REL 0.5
+int vs_route_wild(const vs_route *r);
 
 /* How far a repeated abscissa is moved: a micrometre, relative to the larger of
  * 1 m and |x|, so it stays representable on kilometre-long roads. */

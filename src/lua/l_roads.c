@@ -217,12 +217,12 @@ static int road_concat(lua_State *L)
     if (n < 2)
         return vs_lua_error(L, "concat: give at least two routes");
     vs_route *first = vs_lua_check_route(L, 1);
-    vs_profile acc = {first->n, first->x, first->y}, joined;
+    vs_profile acc = {first->n, first->x, first->y, NULL}, joined;
     int owned = 0; /* acc points into the first route until the first join */
     vs_error err;
     for (int i = 2; i <= n; i++) {
         vs_route *r = vs_lua_check_route(L, i);
-        vs_profile next = {r->n, r->x, r->y};
+        vs_profile next = {r->n, r->x, r->y, NULL};
         vs_status s = vs_road_concat(&acc, &next, &joined, &err);
         if (owned)
             vs_profile_free(&acc);

@@ -7,6 +7,8 @@
  * Generators and the OpenCRG reader live in l_roads.c. */
 #include <string.h>
 
+#include <stdio.h>
+
 #include "vs_lua.h"
 
 typedef struct {
@@ -28,15 +30,32 @@ void vs_lua_push_route(lua_State *L, vs_route *route)
     luaL_setmetatable(L, VS_ROUTE_MT);
 }
 
+/* duplicates = "error" (the default: a repeated x with another height is
+ * refused naming both, a repeat with the same height merged) or "nudge" (an
+ * explicit choice, warned about with what it did to the spline). */
 static vs_route_duplicates check_duplicates_option(lua_State *L, int index)
 {
     if (lua_isnoneornil(L, index))
-        return VS_ROUTE_NUDGE;
+        return VS_ROUTE_REFUSE;
     lua_getfield(L, index, "duplicates");
-    static const char *const names[] = {"nudge", "error", NULL};
-    int which = luaL_checkoption(L, -1, "nudge", names);
+    static const char *const names[] = {"error", "nudge", NULL};
+    int which = luaL_checkoption(L, -1, "error", names);
     lua_pop(L, 1);
-    return which == 0 ? VS_ROUTE_NUDGE : VS_ROUTE_REFUSE;
+    return which == 1 ? VS_ROUTE_NUDGE : VS_ROUTE_REFUSE;
+}
+
+/* The warning an explicit "nudge" earns: how many repeats moved, and how far
+ * the spline now leaves the data (the numbers, not a hint). */
+static void warn_nudged(lua_State *L, const vs_route *r, const char *what)
+{
+    if (r->nudged == 0 && !vs_route_wild(r))
+        return;
+    vs_lua_where(L);
+    fprintf(stderr, "vehsim: warning: %s%s: %zu repeated x moved 1 µm forward (duplicates = "
+            "\"nudge\"); the spline reaches y = %.4g m at x = %.6g, %.3g m beyond the data's "
+            "heights [%.4g, %.4g] m\n", lua_tostring(L, -1), what, r->nudged, r->overshoot_y,
+            r->overshoot_x, r->overshoot, r->range_min, r->range_max);
+    lua_pop(L, 1);
 }
 
 /* Build a route from a profile, consuming the profile, and push it. */
@@ -49,6 +68,7 @@ static int push_profile_as_route(lua_State *L, vs_profile *p, vs_route_duplicate
     vs_profile_free(p);
     if (s != VS_OK)
         return vs_lua_raise(L, &err);
+    warn_nudged(L, r, what);
     vs_lua_push_route(L, r);
     return 1;
 }
@@ -68,6 +88,7 @@ static int route_new(lua_State *L)
     vs_error err;
     if (vs_route_new(&r, x, y, nx, dup, "route", &err) != VS_OK)
         return vs_lua_raise(L, &err);
+    warn_nudged(L, r, "route");
     vs_lua_push_route(L, r);
     return 1;
 }

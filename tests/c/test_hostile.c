@@ -105,7 +105,7 @@ static const struct road_row {
     {"only comments and blanks", "# x y\n\n   \n\t# none\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt: no road points", NULL},
     {"one point", "0 0\n", VS_OK, VS_ERR_INPUT, VS_ROUTE_NUDGE, "hostile.txt: 1 point, a road needs at least 3", NULL},
     {"two points", "0 0\n1 0\n", VS_OK, VS_ERR_INPUT, VS_ROUTE_NUDGE, "hostile.txt: 2 points", NULL},
-    {"unsorted with duplicates, refused", "5 0\n1 0\n3 0.1\n1 0.2\n", VS_OK, VS_ERR_INPUT, VS_ROUTE_REFUSE, "hostile.txt: x = 1 appears more than once", "points 2 and 4"},
+    {"unsorted with duplicates, refused", "5 0\n1 0\n3 0.1\n1 0.2\n", VS_OK, VS_ERR_INPUT, VS_ROUTE_REFUSE, "hostile.txt: x = 1 appears more than once with different heights", "(line 2) and y = 0.2 (line 4)"},
     {"non-numeric y", "0 0\n1 abc\n2 0\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt:2:", "\"1 abc\""},
     {"non-numeric x", "0 0\n1 0\nx 0\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt:3:", NULL},
     {"one number", "0 0\n1\n2 0\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt:2:", "expected two numbers"},

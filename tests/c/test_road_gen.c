@@ -629,7 +629,7 @@ static void test_concat(void)
 #define EXPECT_INPUT(call, frag)                                                          \
     do {                                                                                  \
         vs_error e_ = {0};                                                                \
-        vs_profile out_ = {0, NULL, NULL}, *out = &out_;                                  \
+        vs_profile out_ = {0, NULL, NULL, NULL}, *out = &out_;                            \
         CHECK((call) == VS_ERR_INPUT);                                                    \
         CHECK(e_.status == VS_ERR_INPUT);                                                 \
         CHECK_CONTAINS(e_.message, frag);                                                 \
@@ -700,9 +700,9 @@ static void test_bad_parameters(void)
         CHECK(vs_iso8608_class_gd("", &gd, &e_) == VS_ERR_INPUT);
     }
 
-    vs_profile one = {1, (double[]){0}, (double[]){0}};
-    vs_profile back = {3, (double[]){0, 1, 1}, (double[]){0, 0, 0}};
-    vs_profile good = {2, (double[]){0, 1}, (double[]){0, 0}};
+    vs_profile one = {1, (double[]){0}, (double[]){0}, NULL};
+    vs_profile back = {3, (double[]){0, 1, 1}, (double[]){0, 0, 0}, NULL};
+    vs_profile good = {2, (double[]){0, 1}, (double[]){0, 0}, NULL};
     EXPECT_INPUT(vs_road_concat(&one, &good, out, &e_), "concat: a has 1 points, needs at least 2");
     EXPECT_INPUT(vs_road_concat(&good, &back, out, &e_),
                  "concat: b x[2] = 1 must be > x[1] = 1");

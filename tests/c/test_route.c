@@ -169,7 +169,8 @@ static void test_sorting_and_duplicates(void)
     vs_route *r = NULL;
     vs_error err;
     CHECK(vs_route_new(&r, x, y, 5, VS_ROUTE_REFUSE, "editor road", &err) == VS_ERR_INPUT);
-    CHECK_CONTAINS(err.message, "editor road: x = 1 appears more than once (points 3 and 4)");
+    CHECK_CONTAINS(err.message, "editor road: x = 1 appears more than once with different heights, "
+                                "y = 1 (point 3) and y = 2 (point 4)");
     CHECK(vs_route_new(&r, x, y, 5, VS_ROUTE_NUDGE, "editor road", &err) == VS_OK);
     CHECK(r->nudged == 1);
     CHECK_NEAR(r->x[0], 0, 0);

@@ -22,8 +22,13 @@ local function count(category)
   if not counts[category] then counts[category] = 0; order[#order + 1] = category end
   counts[category] = counts[category] + 1
 end
--- fn must fail within `seconds` with a message containing every fragment
+-- fn must fail within `seconds` with a message containing every fragment. The
+-- bounds are what an unloaded machine needs with a wide margin, times SLACK for
+-- a loaded CI machine and the sanitizer builds: they separate "stopped" from
+-- "waited for" (the old attacks ran 8.6 s to over 11 minutes), not benchmarks.
+local SLACK = 5
 local function row(category, name, fn, seconds, ...)
+  seconds = seconds * SLACK
   count(category)
   local t0 = vs.wall_clock()
   local ok, err = pcall(fn)

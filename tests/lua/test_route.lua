@@ -17,13 +17,19 @@ local hs = rt:height{ 0, 0.5, 3 }
 T.near(hs[2], 0.6875, 1e-15, "table query")
 T.near(hs[3], 0, 0, "level after the end")
 
--- unsorted input is sorted; duplicates nudged (or refused)
-local un = vs.route{ x = {2, 0, 1, 1}, y = {0, 0, 0.1, 0.1} }
-T.eq(un:nudged(), 1, "one duplicate nudged")
-local xs = un:points()
+-- unsorted input is sorted; a repeat with the same height merged, with another
+-- height refused by default, nudged on request
+local un = vs.route{ x = {2, 0, 1, 1, 3}, y = {0, 0, 0.1, 0.1, 0} }
+T.eq(un:nudged(), 0, "an equal repeat is not nudged")
+T.eq(#un:points(), 4, "it is merged")
+T.raises(function() vs.route{ x = {0, 1, 1, 2}, y = {0, 0, 0.1, 0} } end,
+         "x = 1 appears more than once with different heights", "different heights refused by default")
+local nudged = vs.route{ x = {2, 0, 1, 1}, y = {0, 0, 0.1, 0.1 + 1e-12}, duplicates = "nudge" }
+T.eq(nudged:nudged(), 1, "one duplicate nudged on request")
+local xs = nudged:points()
 T.ok(xs[1] == 0 and xs[2] == 1 and xs[3] > 1 and xs[3] < 1.00001, "sorted and nudged")
 T.raises(function() vs.route{ x = {0, 1, 1}, y = {0, 0, 0}, duplicates = "error" } end,
-         "x = 1 appears more than once", "duplicates refused on request")
+         "2 distinct points (after merging repeats)", "merging may leave too few points")
 T.raises(function() vs.route{ x = {0, 1}, y = {0, 0} } end, "at least 3", "two points")
 T.raises(function() vs.route{ x = {0, 1, 2}, y = {0, 0} } end, "x has 3 points but y has 2", "length mismatch")
 T.raises(function() vs.route{ x = {0, 1, 2}, y = {0, "high", 0} } end, "route.y[2]", "non-number")
@@ -34,11 +40,17 @@ T.raises(function() vs.route{ x = {0, 1, 2}, y = {0, 0, 0}, duplicates = "merge"
 local dir = T.outdir("route")
 local path = dir .. "/bump.txt"
 local f = assert(io.open(path, "w"))
-f:write("# x (m), height (m)\n0 0\n\n1, 0\n1.5,0.05   # top\n2 0\n10 0\n")
+f:write("# x (m), height (m)\n0 0\n\n1, 0\n1.5,0.05   # top\n2 0\n2.5 0\n")
 f:close()
 local bump = vs.route.load(path)
 T.eq(#bump, 5, "points read")
 T.near(bump:height(1.5), 0.05, 1e-15, "knot height")
+-- the same bump with an 8 m run-out: the natural spline would dip 23 cm between
+-- x = 2 and 10 where the data is level: refused with the numbers
+f = assert(io.open(path, "w"))
+f:write("0 0\n1 0\n1.5 0.05\n2 0\n10 0\n")
+f:close()
+T.raises(function() vs.route.load(path) end, "swings to y = -0.2286 m at x = 5.38", "a wild spline refused")
 
 f = assert(io.open(path, "w"))
 f:write("0 0\n1 0\n2 zero\n")
