@@ -72,13 +72,17 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
                 NULL);
         return 0;
     }
-    require(p.n >= 1 && p.x && p.y, "a successful read has points", NULL);
-    for (size_t i = 0; i < p.n; i++)
+    require(p.n >= 1 && p.x && p.y && p.line, "a successful read has points and their lines", NULL);
+    for (size_t i = 0; i < p.n; i++) {
         require(isfinite(p.x[i]) && isfinite(p.y[i]), "every point read is finite", NULL);
+        require(p.line[i] >= 1 && (i == 0 || p.line[i] > p.line[i - 1]),
+                "source lines increase from 1", NULL);
+    }
     for (int dup = 0; dup < 2; dup++) {
         vs_route *r = NULL;
         err.message[0] = '\0';
         s = vs_route_from_profile(&r, &p, dup ? VS_ROUTE_REFUSE : VS_ROUTE_NUDGE, NAME, &err);
+        /* dup == 1: refusal (the default of the Lua layer) */
         if (s != VS_OK) {
             require(r == NULL, "a failed route is NULL", NULL);
             require(s == VS_ERR_INPUT || s == VS_ERR_MEMORY, "route errors are input errors",
@@ -86,9 +90,12 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             require(err.message[0] != '\0', "a route error has a message", NULL);
             continue;
         }
-        require(r->n == p.n, "the route keeps every point", NULL);
+        require(r->n + r->merged == p.n, "the route keeps every point but merged repeats", NULL);
+        require(!dup || r->nudged == 0, "nothing is nudged unless asked", NULL);
         for (size_t i = 1; i < r->n; i++)
             require(r->x[i] > r->x[i - 1], "abscissas strictly increase", NULL);
+        require(r->overshoot >= 0 && isfinite(r->overshoot), "the overshoot is a finite number", NULL);
+        require(!dup || !vs_route_wild(r), "a route built with refusal is never wild", NULL);
         query(r);
         vs_route_free(r);
     }

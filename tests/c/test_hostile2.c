@@ -277,8 +277,97 @@ static void test_crg_truncated(void)
     }
 }
 
+/* ---- repeated x and wild splines ----------------------------------------------------- */
+
+static void test_duplicates(void)
+{
+    vs_error e = {0};
+    vs_route *r = NULL;
+    /* text files name both lines, whatever the comments and blank lines between */
+    static const struct { const char *text, *f1, *f2; } files[] = {
+        {"0 0\n1 0\n2 0.05\n2 0\n3 0\n", "x = 2 appears more than once with different heights",
+         "y = 0.05 (line 3) and y = 0 (line 4)"},
+        {"# kerb\n0 0\n\n1 0\n# the step\n1 0.05\n2 0.05\n", "x = 1 appears",
+         "y = 0 (line 4) and y = 0.05 (line 6)"},
+        {"3 0\n1 0.01\n2 0\n1 0.02\n", "x = 1 appears", "(line 2) and y = 0.02 (line 4)"},
+        {"0,0\n5,1e-5\n5,0\n10,0\n", "x = 5 appears", "y = 1e-05 (line 2) and y = 0 (line 3)"},
+    };
+    for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
+        vs_profile p;
+        CHECK(vs_profile_parse_text(files[i].text, strlen(files[i].text), "dup.txt", &p, &e) == VS_OK);
+        CHECK(vs_route_from_profile(&r, &p, VS_ROUTE_REFUSE, "dup.txt", &e) == VS_ERR_INPUT);
+        CHECK_CONTAINS(e.message, "dup.txt: ");
+        CHECK_CONTAINS(e.message, files[i].f1);
+        CHECK_CONTAINS(e.message, files[i].f2);
+        vs_profile_free(&p);
+        rows++;
+    }
+    /* arrays name the points; an equal repeat is merged */
+    const double x[] = {0, 1, 1, 2, 3}, y_same[] = {0, 0.1, 0.1, 0, 0}, y_diff[] = {0, 0.1, 0.2, 0, 0};
+    CHECK(vs_route_new(&r, x, y_diff, 5, VS_ROUTE_REFUSE, "road", &e) == VS_ERR_INPUT);
+    CHECK_CONTAINS(e.message, "y = 0.1 (point 2) and y = 0.2 (point 3)");
+    CHECK(vs_route_new(&r, x, y_same, 5, VS_ROUTE_REFUSE, "road", &e) == VS_OK);
+    if (r) {
+        CHECK(r->n == 4 && r->merged == 1 && r->nudged == 0);
+        vs_route_free(r);
+    }
+    rows += 2;
+
+    /* a nudged repeat with another height: built on request, flagged wild with
+     * the numbers; the spline leaves the data by orders of magnitude */
+    const double xs[] = {0, 1, 2, 3, 3, 4, 5, 6};
+    struct { double step; double at_least; } steps[] = {{1e-5, 1e-3}, {0.05, 10.0}};
+    for (int k = 0; k < 2; k++) {
+        double ys[8] = {0, 0, 0, 0, steps[k].step, steps[k].step, steps[k].step, steps[k].step};
+        CHECK(vs_route_new(&r, xs, ys, 8, VS_ROUTE_REFUSE, "kerb", &e) == VS_ERR_INPUT);
+        CHECK(vs_route_new(&r, xs, ys, 8, VS_ROUTE_NUDGE, "kerb", &e) == VS_OK);
+        if (!r)
+            continue;
+        CHECK(r->nudged == 1 && vs_route_wild(r));
+        CHECK(r->overshoot > steps[k].at_least); /* a 0.01 mm step swings > 1 mm, 5 cm > 10 m */
+        printf("  a %g m step nudged 1 µm apart: the spline leaves the data by %.3g m at x = %.6g\n",
+               steps[k].step, r->overshoot, r->overshoot_x);
+        vs_route_free(r);
+        rows += 2;
+    }
+
+    /* the overshoot found is the spline's true extreme: compare with a dense
+     * sampling of the route through vs_route_eval (an independent evaluation) */
+    const double bx[] = {0, 1, 1.5, 2, 10}, by[] = {0, 0, 0.05, 0, 0};
+    CHECK(vs_route_new(&r, bx, by, 5, VS_ROUTE_NUDGE, "bump", &e) == VS_OK);
+    if (r) {
+        double lowest = 0, at = 0;
+        for (int i = 0; i <= 100000; i++) {
+            double xq = 10.0 * i / 100000, h, sl;
+            vs_route_eval(r, NULL, xq, &h, &sl);
+            if (h < lowest) {
+                lowest = h;
+                at = xq;
+            }
+        }
+        CHECK_NEAR(r->overshoot, -lowest, 1e-8);
+        CHECK_NEAR(r->overshoot_x, at, 1e-3);
+        vs_route_free(r);
+    }
+    CHECK(vs_route_new(&r, bx, by, 5, VS_ROUTE_REFUSE, "bump", &e) == VS_ERR_INPUT);
+    CHECK_CONTAINS(e.message, "bump: the spline through the points swings to y = -0.2286 m");
+    rows += 2;
+    /* well-spaced data passes: a sine road, a ramp */
+    double sx[200], sy[200];
+    for (int i = 0; i < 200; i++) {
+        sx[i] = 0.1 * i;
+        sy[i] = 0.02 * sin(0.7 * i);
+    }
+    CHECK(vs_route_new(&r, sx, sy, 200, VS_ROUTE_REFUSE, "sine", &e) == VS_OK);
+    if (r)
+        CHECK(r->overshoot < 0.01 * 0.04);
+    vs_route_free(r);
+    rows++;
+}
+
 int main(void)
 {
+    test_duplicates();
     test_crg_truncated();
     test_negative_slopes();
     test_speed_and_memory();
