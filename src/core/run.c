@@ -215,7 +215,7 @@ vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_o
     if ((s = check_physical(v, route, opt, n_out, err)) != VS_OK)
         return s;
     if (vs_interrupt_pending()) /* a batch's jobs not yet started when Ctrl-C came */
-        return vs_error_set(err, VS_ERR_INTERRUPTED, "interrupted before the simulation started");
+        return vs_error_set(err, VS_ERR_INTERRUPTED, "simulation not started: interrupted");
     vs_model m;
     if ((s = vs_model_init(&m, v, route, opt->speed, opt->tyre, err)) != VS_OK)
         return s;
@@ -281,7 +281,8 @@ vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_o
             /* a stop request (Ctrl-C) is honoured within 1024 steps, not at the end */
             if ((step & 1023) == 0 && vs_interrupt_pending()) {
                 status = vs_error_set(err, VS_ERR_INTERRUPTED,
-                                      "interrupted at t = %.6g s of t_end = %g s", (double)step * dt,
+                                      "simulation stopped at t = %.6g s of t_end = %g s: interrupted",
+                                      (double)step * dt,
                                       opt->t_end);
                 break;
             }

@@ -202,7 +202,7 @@ static int l_simulate(lua_State *L)
     if (vs_lua_unwatch_signals() && s != VS_ERR_INTERRUPTED) { /* came as the run ended */
         vs_run_free(b->run);
         b->run = NULL;
-        s = vs_error_set(&err, VS_ERR_INTERRUPTED, "interrupted at the end of the simulation");
+        s = vs_error_set(&err, VS_ERR_INTERRUPTED, "simulation stopped at its end: interrupted");
     }
     if (s == VS_OK)
         return 1;
@@ -341,7 +341,7 @@ static int l_simulate_many(lua_State *L)
     if (vs_lua_unwatch_signals()) {
         for (int i = 0; i < n; i++)
             vs_run_free(jobs[i].run);
-        return vs_lua_error(L, "simulate_many: interrupted (%d simulations)", n);
+        return vs_lua_error(L, "simulate_many: %d simulations stopped: interrupted", n);
     }
     lua_createtable(L, n, 0);
     lua_createtable(L, n, 0);

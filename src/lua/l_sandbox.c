@@ -476,7 +476,7 @@ static int failed(lua_State *L, sandbox *sb, int status, const char *path, const
         lua_pushfstring(L, "%s: the %s ran for more than %s s of wall-clock time; a %s is data",
                         path, kind, limit, kind);
     } else if (sb->why == WHY_INTERRUPT) {
-        lua_pushfstring(L, "interrupted while reading the %s %s", kind, path);
+        lua_pushfstring(L, "%s: reading the %s stopped: interrupted", path, kind);
     } else if (status == LUA_ERRMEM || sb->alloc_refused) {
         snprintf(limit, sizeof limit, "%.4g", (double)sb->memory_limit / 1048576.0);
         lua_pushfstring(L, "%s: the %s needs more than %s MB of memory; a %s is data", path, kind,

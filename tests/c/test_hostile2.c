@@ -186,7 +186,7 @@ static void test_interrupt(void)
     vs_interrupt_request();
     CHECK(vs_interrupt_pending());
     CHECK(sim(&v, NULL, &o, &e) == VS_ERR_INTERRUPTED);
-    CHECK_CONTAINS(e.message, "interrupted before the simulation started");
+    CHECK_CONTAINS(e.message, "simulation not started: interrupted");
     CHECK(vs_interrupt_pending()); /* the core reports, the caller clears */
     vs_interrupt_clear();
     CHECK(sim(&v, NULL, &o, &e) == VS_OK);

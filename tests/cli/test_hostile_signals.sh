@@ -53,7 +53,7 @@ for case in one batch sandbox; do
     took=$(awk -v a="$t0" -v b="$t1" 'BEGIN { printf "%.3f", b - a }')
     echo "  $case, SIG$sig: stopped $took s after the signal"
     check "$case/$sig: stopped within 2 s ($took s)" awk -v t="$took" 'BEGIN { exit !(t < 2) }'
-    check "$case/$sig: the error says interrupted" grep -q "RESULT.*false.*interrupted" "$out"
+    check "$case/$sig: the error ends in \": interrupted\"" grep -q "RESULT.*false.*: interrupted$" "$out"
   done
 done
 
