@@ -1,6 +1,6 @@
 -- vehsim.vehicle — vehicles: the vehicle file, property access, saving and loading.
 --
---   v = vs.vehicle(t)              build from a vehicle-file table (INTERFACE.md)
+--   v = vs.vehicle(t)              build from a vehicle-file table (docs/reference.md)
 --   v = vs.vehicle.load(path)      read a vehicle file (a Lua chunk returning such a table)
 --   v:get(path | n), v:set(path | n, value)   "axle2.damper.c3", "body.mass", legacy 1-255
 --   v:legacy(path) -> n | nil,  v:path(n) -> path,  v:parameters() -> { {path, value, legacy}... }
@@ -36,6 +36,8 @@
 -- copy; .characteristic gives a characteristic object (a copy). Reading an unknown field
 -- is an error, never nil.
 local core = require "vehsim.core"
+local files = require "vehsim.files"
+local interrupt = require "vehsim.interrupt"
 local sandbox = require "vehsim.sandbox"
 local C = core.vehicle
 
@@ -583,7 +585,7 @@ local function vehicle_file(v)
     line(3, "},")
   end
   line(0, "-- vehicle file written by vehsim %s; read it with vs.vehicle.load(path)", core.version)
-  line(0, "-- SI units; x behind the front axle, h above the ground (MODEL.md, INTERFACE.md)")
+  line(0, "-- SI units; x behind the front axle, h above the ground (docs/vehicles.md, docs/theory/model.md)")
   line(0, "return {")
   line(1, "name = %q,", t.name)
   line(1, "body = {")
@@ -624,24 +626,12 @@ local function vehicle_file(v)
   return table.concat(out, "\n") .. "\n"
 end
 
--- Write the vehicle file atomically: a temporary name in the same folder, then rename.
+-- Write the vehicle file through vehsim.files (atomic; links and devices respected).
 function methods.save(v, path)
   if type(path) ~= "string" then raise("save: expected a file name, got " .. type_name(path)) end
   local text = vehicle_file(v)
-  local tmp = string.format("%s.tmp%d", path, math.random(1, 1 << 30))
-  local f, err = io.open(tmp, "w")
-  if not f then raise(string.format("save: cannot write %s (%s)", path, err)) end
-  local ok, werr = f:write(text)
-  local closed, cerr = f:close()
-  if not ok or not closed then
-    os.remove(tmp)
-    raise(string.format("save: cannot write %s (%s)", path, tostring(werr or cerr)))
-  end
-  local renamed, rerr = os.rename(tmp, path)
-  if not renamed then
-    os.remove(tmp)
-    raise(string.format("save: cannot write %s (%s)", path, tostring(rerr)))
-  end
+  local ok, err = interrupt.pcall(files.write_string, path, text)
+  if not ok then raise(string.format("save: cannot write %s (%s)", path, tostring(err):gsub("^cannot write '.-': ", ""))) end
 end
 
 -- A vehicle file is data: it runs in vehsim.sandbox (its own bounded Lua state:

@@ -63,7 +63,7 @@ static vs_status spline_solve(vs_route *r, vs_error *err)
     return VS_OK;
 }
 
-/* The spline on interval i at t = x - x[i] in [0, h] (the form of MODEL.md's road). */
+/* The spline on interval i at t = x - x[i] in [0, h] (docs/theory/model.md, the road). */
 static double spline_at(const vs_route *r, size_t i, double t)
 {
     double h = r->x[i + 1] - r->x[i], a = h - t, m0 = r->m[i], m1 = r->m[i + 1];

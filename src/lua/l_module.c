@@ -42,6 +42,7 @@ int luaopen_vehsim_core(lua_State *L)
                  {"vehicle", vs_lua_open_vehicle},       {"run", vs_lua_open_run},
                  {"comfort", vs_lua_open_comfort},       {"spectrum", vs_lua_open_spectrum},
                  {"optim", vs_lua_open_optim},           {"tyre", vs_lua_open_tyre},
+                 {"gnuplot", vs_lua_open_gnuplot},       {"files", vs_lua_open_files},
                  {"sandbox", vs_lua_open_sandbox}};
     for (size_t i = 0; i < sizeof parts / sizeof *parts; i++) {
         parts[i].open(L);

@@ -117,6 +117,10 @@ int vs_lua_open_optim(lua_State *L);
  * core.tyre.spokes. */
 int vs_lua_open_tyre(lua_State *L);
 
+/* Output helpers (l_output.c): core.gnuplot (quoting) and core.files (atomic outputs). */
+int vs_lua_open_gnuplot(lua_State *L);
+int vs_lua_open_files(lua_State *L);
+
 /* For the time of a long core call (vs_signals.c): SIGINT and SIGTERM set
  * the core's stop request (interrupt.h) instead of waiting for the call.
  * vs_lua_unwatch_signals puts the previous handlers back and returns 1 if a
