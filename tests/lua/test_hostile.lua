@@ -21,13 +21,7 @@ package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
 
 local dir = T.outdir("hostile")
-local function write(name, text)
-  local path = dir .. "/" .. name
-  local f = assert(io.open(path, "wb"))
-  f:write(text)
-  f:close()
-  return path
-end
+local write = T.writer(dir)
 
 local SIGNATURE = {
   format = function(m) return m:find("%.%w+:%d+:") or m:find("line %d+") or m:find("byte %d+") end,
@@ -38,11 +32,9 @@ local SIGNATURE = {
   sandbox = function(m) return m:find("%.lua:%d+:") end,
 }
 
-local rows, counts, order = 0, {}, {}
+local tally = T.row_table()
 local function row(category, name, fn, class, frag1, frag2)
-  rows = rows + 1
-  if not counts[category] then counts[category] = 0; order[#order + 1] = category end
-  counts[category] = counts[category] + 1
+  tally:add(category)
   local ok, err = pcall(fn)
   if ok then return T.ok(false, string.format("[%s] %s: no error raised (want %s)", category, name, class)) end
   err = tostring(err)
@@ -54,9 +46,7 @@ local function row(category, name, fn, class, frag1, frag2)
   end
 end
 local function good(category, name, fn) -- a row that must succeed
-  rows = rows + 1
-  if not counts[category] then counts[category] = 0; order[#order + 1] = category end
-  counts[category] = counts[category] + 1
+  tally:add(category)
   local ok, err = pcall(fn)
   T.ok(ok, string.format("[%s] %s: %s", category, name, tostring(err)))
 end
@@ -391,7 +381,5 @@ row(cat, "a sweep checkpoint without its identity", function() sweep(v, true) en
 good(cat, "a fresh sweep over it starts afresh", function() assert(sweep(v, false).f[1] == first.f[1]) end)
 
 -- ---- summary ----------------------------------------------------------------------------
-print("hostile-input table (Lua):")
-for _, c in ipairs(order) do print(string.format("  %-28s %3d rows", c, counts[c])) end
-print(string.format("  %-28s %3d rows", "total", rows))
+tally:report("hostile-input table (Lua):")
 T.done()

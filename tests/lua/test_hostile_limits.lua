@@ -8,20 +8,9 @@ package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
 
 local dir = T.outdir("hostile_limits")
-local function write(name, text)
-  local path = dir .. "/" .. name
-  local f = assert(io.open(path, "wb"))
-  f:write(text)
-  f:close()
-  return path
-end
-
-local rows, counts, order = 0, {}, {}
-local function count(category)
-  rows = rows + 1
-  if not counts[category] then counts[category] = 0; order[#order + 1] = category end
-  counts[category] = counts[category] + 1
-end
+local write = T.writer(dir)
+local tally = T.row_table()
+local function count(category) tally:add(category) end
 -- fn must fail within `seconds` with a message containing every fragment. The
 -- bounds are what an unloaded machine needs with a wide margin, times SLACK for
 -- a loaded CI machine and the sanitizer builds: they separate "stopped" from
@@ -284,7 +273,5 @@ good(cat, "ordinary records still measure", function()
   assert(c > 1 and c < 3, "crest " .. c) -- a sine's crest factor is sqrt(2); weighting keeps it near
 end)
 
-io.write("hostile-input table, second round (Lua):\n")
-for _, c in ipairs(order) do io.write(string.format("  %-32s %3d rows\n", c, counts[c])) end
-io.write(string.format("  %-32s %3d rows\n", "total", rows))
+tally:report("hostile-input table, second round (Lua):")
 T.done()

@@ -58,6 +58,37 @@ function T.outdir(name)
   return dir
 end
 
+-- write(name, text) -> path: a writer of scratch files in dir (binary, whole).
+function T.writer(dir)
+  return function(name, text)
+    local path = dir .. "/" .. name
+    local f = assert(io.open(path, "wb"))
+    f:write(text)
+    f:close()
+    return path
+  end
+end
+
+-- A table of test rows by category (the hostile-input tables): t:add(category)
+-- counts a row, t:report(title) prints the counts in order of first use.
+function T.row_table()
+  local t = { rows = 0, counts = {}, order = {} }
+  function t:add(category)
+    self.rows = self.rows + 1
+    if not self.counts[category] then
+      self.counts[category] = 0
+      self.order[#self.order + 1] = category
+    end
+    self.counts[category] = self.counts[category] + 1
+  end
+  function t:report(title)
+    print(title)
+    for _, c in ipairs(self.order) do print(string.format("  %-32s %3d rows", c, self.counts[c])) end
+    print(string.format("  %-32s %3d rows", "total", self.rows))
+  end
+  return t
+end
+
 -- The bytes of a file, or nil when it cannot be opened.
 function T.read(path)
   local f = io.open(path, "rb")
