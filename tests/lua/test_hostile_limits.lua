@@ -83,6 +83,8 @@ do -- few instructions, much work in C per instruction: the wall clock stops it
       "local s = ('a'):rep(200) while true do s:find('a-b') end"), 2, "slow.lua: the vehicle file ran for more than 0.3 s of wall-clock time")
   row(cat, "wall-clock deadline (0.3 s): allocations", load("loopc.lua",
       "while true do local _ = ('x'):rep(1000) end"), 2, "loopc.lua: the vehicle file ran for more than 0.3 s")
+  row(cat, "wall-clock deadline (0.3 s): quadratic concatenation", load("pieces.lua",
+      "local s = '' for i = 1, 1e7 do s = s .. 'abcdefghij' end"), 2, "pieces.lua: the vehicle file ran for more than 0.3 s")
   vs.sandbox.limits.seconds = saved
 end
 row(cat, "endless recursion", load("recurse.lua", "local function f() return 1 + f() end f()"), 3, "recurse.lua:1:", "stack overflow")
@@ -91,8 +93,13 @@ cat = "sandbox: memory"
 row(cat, "rep 2^30 three times", load("rep.lua", "local t = {} for i = 1, 3 do t[i] = ('x'):rep(2^30) end"), 1, "rep.lua:1: string.rep", "over the 256 MB left")
 row(cat, "rep with a separator", load("repsep.lua", "local s = (''):rep(2^28, 'ab')"), 1, "repsep.lua:1: string.rep")
 row(cat, "doubling a string", load("double.lua", "local s = 'x' while true do s = s .. s end"), 5, "double.lua: the vehicle file needs more than 256 MB of memory")
-row(cat, "a table of tables", load("tables.lua", "local t = {} for i = 1, 1e8 do t[i] = { i } end"), 10, "tables.lua", "more than")
-row(cat, "table.concat of many pieces", load("concat.lua", "local t = {} for i = 1, 3e7 do t[i] = 'abcdefgh' end print(table.concat(t))"), 10, "concat.lua", "more than")
+do -- the same bound at a lower cap, to keep the suite quick
+  local saved = vs.sandbox.limits.memory
+  vs.sandbox.limits.memory = 32 * 2 ^ 20
+  row(cat, "a table of tables (32 MB cap)", load("tables.lua", "local t = {} for i = 1, 1e8 do t[i] = { i } end"), 2, "tables.lua: the vehicle file needs more than 32 MB")
+  row(cat, "table.concat of many pieces (32 MB cap)", load("concat.lua", "local t = {} for i = 1, 3e6 do t[i] = 'abcdefgh' end local s = table.concat(t)"), 2, "concat.lua", "more than 32 MB")
+  vs.sandbox.limits.memory = saved
+end
 do
   local saved = vs.sandbox.limits.memory
   vs.sandbox.limits.memory = 4 * 2 ^ 20
@@ -155,7 +162,12 @@ os.remove(sentinel)
 row(cat, "os.execute", function() vs.animation.load_geometry(write("a.geo.lua", "os.execute('touch " .. sentinel .. "')\n" .. GEO)) end, 1, "a.geo.lua:1:", "global 'os'")
 row(cat, "io.open", function() vs.animation.load_geometry(write("b.geo.lua", "io.open('" .. sentinel .. "', 'w')\n" .. GEO)) end, 1, "b.geo.lua:1:", "global 'io'")
 row(cat, "require", function() vs.animation.load_geometry(write("c.geo.lua", "require 'lfs'\n" .. GEO)) end, 1, "c.geo.lua:1:", "global 'require'")
-row(cat, "an endless loop", function() vs.animation.load_geometry(write("d.geo.lua", "while true do end")) end, 3, "d.geo.lua: the outline file ran for more than")
+do
+  local saved = vs.sandbox.limits.instructions
+  vs.sandbox.limits.instructions = 1e7
+  row(cat, "an endless loop (1e7 instructions)", function() vs.animation.load_geometry(write("d.geo.lua", "while true do end")) end, 1, "d.geo.lua: the outline file ran for more than 1e+07 Lua instructions")
+  vs.sandbox.limits.instructions = saved
+end
 row(cat, "a backtracking pattern", function() vs.animation.load_geometry(write("e.geo.lua", "('a'):rep(5000):find('.-.-.-b')\n" .. GEO)) end, 1, "e.geo.lua:1: string.find")
 T.ok(io.open(sentinel) == nil, "no outline file could create a file")
 good(cat, "the shipped outlines still load", function()
