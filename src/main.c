@@ -789,5 +789,5 @@ int main(int argc, char **argv)
     if (ok && (o.prompt || (!o.script && !o.code && !o.version)))
         run_prompt(L, o.version);
     lua_close(L);
-    return ok ? 0 : got_sigint ? 128 + SIGINT : 1;
+    return ok ? 0 : got_sigint || vs_lua_saw_sigint() ? 128 + SIGINT : 1;
 }

@@ -52,6 +52,7 @@
 local plot = require "vehsim.plot"
 local G = require "vehsim.gnuplot"
 local util = require "vehsim.util"
+local sandbox = require "vehsim.sandbox"
 
 local M = {}
 
@@ -110,10 +111,9 @@ end
 
 function M.load_geometry(path)
   if type(path) ~= "string" then util.fail("vs.animation.load_geometry: path must be a string") end
-  local chunk, err = loadfile(path, "t")
-  if not chunk then util.fail("vs.animation.load_geometry: %s", err) end
-  local ok, g = pcall(chunk)
-  if not ok then util.fail("vs.animation.load_geometry: %s", tostring(g)) end
+  -- an outline is data written by others: read in the same sandbox as vehicle files
+  local ok, g = sandbox.load(path, "outline file")
+  if not ok then util.fail("vs.animation.load_geometry: %s", g) end
   local ok2, e2 = pcall(M.check_geometry, g, path)
   if not ok2 then util.fail("vs.animation.load_geometry: %s", util.message(e2)) end
   return g

@@ -35,6 +35,7 @@ int luaopen_vehsim_core(lua_State *L)
     lua_setfield(L, -2, "set_module_dir");
     vs_lua_push_where(L);
     lua_setfield(L, -2, "where");
+    vs_lua_push_key_functions(L);
     /* one table per object type, each from its binding file */
     static const struct {
         const char *name;
@@ -45,7 +46,7 @@ int luaopen_vehsim_core(lua_State *L)
                  {"optim", vs_lua_open_optim},           {"tyre", vs_lua_open_tyre},
                  {"gnuplot", vs_lua_open_gnuplot},       {"files", vs_lua_open_files},
                  {"checkpoint", vs_lua_open_checkpoint}, {"lock", vs_lua_open_lock},
-                 {"linear", vs_lua_open_linear}};
+                 {"linear", vs_lua_open_linear},         {"sandbox", vs_lua_open_sandbox}};
 
     for (size_t i = 0; i < sizeof parts / sizeof *parts; i++) {
         parts[i].open(L);

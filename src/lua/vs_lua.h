@@ -32,6 +32,8 @@ void vs_lua_push_set_module_dir(lua_State *L);
 
 /* Push core.where(): vs_lua_where for the Lua layer (util.where). */
 void vs_lua_push_where(lua_State *L);
+/* Push the folder set by core.set_module_dir (or nil) and return it as a string. */
+const char *vs_lua_module_dir(lua_State *L);
 
 /* Raise err as a Lua error, with the user's position in front. Never returns. */
 int vs_lua_raise(lua_State *L, const vs_error *err);
@@ -51,10 +53,25 @@ double vs_lua_check_number(lua_State *L, int arg);
 double vs_lua_opt_number(lua_State *L, int arg, double dflt);
 lua_Integer vs_lua_check_integer(lua_State *L, int arg);
 const char *vs_lua_check_string(lua_State *L, int arg);
+/* The string at `index` for C (luaL_checklstring), refused when it holds a
+ * NUL byte: C would silently cut "a.txt\0.crg" to "a.txt". Every name, path,
+ * channel and keyword the bindings hand to the core goes through it;
+ * vs_lua_nul_at is the same test as a value (position, or -1). */
+const char *vs_lua_check_text(lua_State *L, int index, const char *what);
+int vs_lua_nul_at(const char *s, size_t len);
 
 /* Refuse any key of the table at `index` that is not in `known` (NULL-
  * terminated), a typo must never fall back to a default: "fn: unknown
  * option 'sped' (options: speed, dt, ...)"; `what` is "option" or "field". */
+/* A user's key as messages show it: whole up to VS_KEY_SHOWN_MAX characters,
+ * else its start and its length. Keys longer than that are never compared for
+ * a "did you mean" either (no field name is that long): the one cap on host
+ * work over an unknown key. core.key_shown(s), core.key_compared_max expose
+ * both to the Lua layer (vs_lua_push_key_functions adds them to a table). */
+#define VS_KEY_SHOWN_MAX 64
+void vs_lua_push_key(lua_State *L, const char *key, size_t len);
+void vs_lua_push_key_functions(lua_State *L);
+
 void vs_lua_check_keys(lua_State *L, int index, const char *fn, const char *what,
                        const char *const *known);
 
@@ -126,6 +143,20 @@ int vs_lua_open_checkpoint(lua_State *L);
 int vs_lua_open_lock(lua_State *L);
 /* The linearised vehicle (l_linear.c): core.linear.linearise, lin:modes, ... */
 int vs_lua_open_linear(lua_State *L);
+
+/* For the time of a long core call (vs_signals.c): SIGINT and SIGTERM set
+ * the core's stop request (interrupt.h) instead of waiting for the call.
+ * vs_lua_unwatch_signals puts the previous handlers back and returns 1 if a
+ * signal came (the request is then consumed: the caller raises
+ * "interrupted"). Calls nest; no Lua error may be raised in between. */
+void vs_lua_watch_signals(void);
+int vs_lua_unwatch_signals(void);
+/* Whether a SIGINT arrived while signals were watched (the executable exits
+ * 128 + SIGINT after a run it stopped, as after its own handler's). */
+int vs_lua_saw_sigint(void);
+
+/* Untrusted data files in a bounded Lua state of their own (l_sandbox.c). */
+int vs_lua_open_sandbox(lua_State *L);
 
 /* The C module "vehsim.core". */
 int luaopen_vehsim_core(lua_State *L);

@@ -21,13 +21,7 @@ package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
 
 local dir = T.outdir("hostile")
-local function write(name, text)
-  local path = dir .. "/" .. name
-  local f = assert(io.open(path, "wb"))
-  f:write(text)
-  f:close()
-  return path
-end
+local write = T.writer(dir)
 
 local SIGNATURE = {
   format = function(m) return m:find("%.%w+:%d+:") or m:find("line %d+") or m:find("byte %d+") end,
@@ -38,11 +32,9 @@ local SIGNATURE = {
   sandbox = function(m) return m:find("%.lua:%d+:") end,
 }
 
-local rows, counts, order = 0, {}, {}
+local tally = T.row_table()
 local function row(category, name, fn, class, frag1, frag2)
-  rows = rows + 1
-  if not counts[category] then counts[category] = 0; order[#order + 1] = category end
-  counts[category] = counts[category] + 1
+  tally:add(category)
   local ok, err = pcall(fn)
   if ok then return T.ok(false, string.format("[%s] %s: no error raised (want %s)", category, name, class)) end
   err = tostring(err)
@@ -54,9 +46,7 @@ local function row(category, name, fn, class, frag1, frag2)
   end
 end
 local function good(category, name, fn) -- a row that must succeed
-  rows = rows + 1
-  if not counts[category] then counts[category] = 0; order[#order + 1] = category end
-  counts[category] = counts[category] + 1
+  tally:add(category)
   local ok, err = pcall(fn)
   T.ok(ok, string.format("[%s] %s: %s", category, name, tostring(err)))
 end
@@ -84,7 +74,7 @@ row(cat, "one point", function() vs.route{ x = { 0 }, y = { 0 } } end, "input", 
 row(cat, "x and y of different lengths", function() vs.route{ x = { 0, 1, 2 }, y = { 0, 1 } } end, "input", "x has 3 points but y has 2")
 row(cat, "a word in x", function() vs.route{ x = { 0, "a", 2 }, y = { 0, 0, 0 } } end, "input", "route.x[2]: expected a number, got a")
 row(cat, "NaN height", function() vs.route{ x = { 0, 1, 2 }, y = { 0, 0 / 0, 0 } } end, "input", "point 2", "not finite")
-row(cat, "unsorted duplicates refused", function() vs.route{ x = { 3, 1, 2, 1 }, y = { 0, 0, 0, 0 }, duplicates = "error" } end, "input", "x = 1 appears more than once", "points 2 and 4")
+row(cat, "unsorted duplicates refused", function() vs.route{ x = { 3, 1, 2, 1 }, y = { 0, 0, 0, 0.1 }, duplicates = "error" } end, "input", "x = 1 appears more than once", "(point 2) and y = 0.1 (point 4)")
 row(cat, "unknown duplicates option", function() vs.route{ x = { 0, 1, 2 }, y = { 0, 0, 0 }, duplicates = "maybe" } end, "input", "invalid option 'maybe'")
 row(cat, "huge values", function() vs.route{ x = { 0, 1e9, 2e9 }, y = { 0, 0, 0 } } end, "input", "beyond", "not a road")
 row(cat, "missing road file", function() vs.route.load(dir .. "/none.txt") end, "io", "none.txt", "No such file")
@@ -93,7 +83,7 @@ row(cat, "non-numeric line", function() vs.route.load(write("words.txt", "0 0\n1
 row(cat, "one point in a file", function() vs.route.load(write("one.txt", "0 0\n")) end, "input", "one.txt: 1 point")
 row(cat, "unsorted duplicates in a file, refused", function() vs.route.load(write("dups.txt", "2 0\n0 0\n1 0\n0 1\n"), { duplicates = "error" }) end, "input", "dups.txt: x = 0 appears more than once")
 good(cat, "unsorted duplicates in a file, nudged", function()
-  local r = vs.route.load(dir .. "/dups.txt")
+  local r = vs.route.load(dir .. "/dups.txt", { duplicates = "nudge" })
   assert(r:nudged() == 1 and r:start() == 0 and r:finish() == 2, "sorted and nudged")
 end)
 row(cat, "huge values in a file", function() vs.route.load(write("huge.txt", "0 0\n1 1e300\n2 0\n")) end, "input", "huge.txt: point 2", "not a road")
@@ -294,12 +284,15 @@ row(cat, "speed NaN", sim { speed = 0 / 0 }, "input", "speed = ")
 
 -- ---- diverging simulations ----------------------------------------------------------------
 cat = "diverging simulations"
-local unstable = with("axles.1.spring", { count = 2, initial = -0.12, characteristic = vs.characteristic.linear(-2e6, 0.3) })
+-- RK4 beyond its stability limit: a 3e8 N/m tyre at dt = 0.01 s, kicked (a negative
+-- spring, the old way to diverge, is refused as input: test_hostile_limits.lua)
+local unstable = with("axles.1.tyre.stiffness", vs.characteristic.linear(3e8, 0.2))
 local uv = vs.vehicle(unstable)
-row(cat, "negative-stiffness spring", function() vs.simulate(uv, short, { equilibrium = "none", t_end = 5 }) end,
+local UNSTABLE = { t_end = 5, dt = 0.01, output_dt = 0.01, initial = { q = { 0.01 } } }
+row(cat, "RK4 beyond its stability limit", function() vs.simulate(uv, short, UNSTABLE) end,
     "diverged", "at t = ", "cg.z = ")
 good(cat, "partial run: finite numbers only", function()
-  local run, msg = vs.simulate(uv, short, { equilibrium = "none", t_end = 5, partial = true })
+  local run, msg = vs.simulate(uv, short, { t_end = 5, dt = 0.01, output_dt = 0.01, initial = { q = { 0.01 } }, partial = true })
   assert(msg and msg:find("t = ", 1, true), "a message")
   for _, name in ipairs(run:channels()) do
     for _, x in ipairs(run:channel(name)) do assert(x == x and math.abs(x) < math.huge, name .. " is not finite") end
@@ -310,7 +303,7 @@ row(cat, "200 m/s wheel kick", function() vs.simulate(v, short, { t_end = 2, ini
 row(cat, "springs of 1 N/m, no preload adjustment", function()
   vs.simulate(vs.vehicle(with("axles.1.spring.c", { 1, 1, 1, 1, 1, 1 })), short, { equilibrium = "equilibrium", t_end = 1 })
 end, "noconverge", "no static equilibrium found for 'hostile'")
-local many = vs.simulate_many{ { uv, short, { equilibrium = "none", t_end = 5 } }, { v, short, { t_end = 0.5 } } }
+local many = vs.simulate_many{ { uv, short, UNSTABLE }, { v, short, { t_end = 0.5 } } }
 T.ok(many[1] == false and many[2], "simulate_many: the diverging job fails, the other runs")
 
 -- ---- study definitions --------------------------------------------------------------------
@@ -388,7 +381,5 @@ row(cat, "a sweep checkpoint without its manifest", function() sweep(v, true) en
 good(cat, "a restarted sweep over it starts afresh", function() assert(sweep(v, "restart").f[1] == first.f[1]) end)
 
 -- ---- summary ----------------------------------------------------------------------------
-print("hostile-input table (Lua):")
-for _, c in ipairs(order) do print(string.format("  %-28s %3d rows", c, counts[c])) end
-print(string.format("  %-28s %3d rows", "total", rows))
+tally:report("hostile-input table (Lua):")
 T.done()
