@@ -201,7 +201,14 @@ install(CODE "
 install(TARGETS vehsim_shared vehsim_static vehsim_lua_shared
         LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}
         ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR})
+# Every core header is public except the internal ones below (the layers under
+# vs_optim_minimize: its evaluation layer, the methods' entry points, the vector
+# helpers); tests/install/c_example.sh checks that none of these is installed.
+set(VEHSIM_PRIVATE_HEADERS optim_eval.h optim_vec.h optim_lfopc.h optim_dynq.h optim_nlopt.h)
 file(GLOB VEHSIM_PUBLIC_HEADERS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/core/*.h)
+foreach(h ${VEHSIM_PRIVATE_HEADERS})
+  list(REMOVE_ITEM VEHSIM_PUBLIC_HEADERS ${PROJECT_SOURCE_DIR}/src/core/${h})
+endforeach()
 install(FILES ${VEHSIM_PUBLIC_HEADERS} src/lib/vehicle_file.h
         DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/vehsim)
 install(TARGETS vehsim_module LIBRARY DESTINATION ${VEHSIM_INSTALL_CMOD})

@@ -8,7 +8,7 @@
 #ifndef VS_OPTIM_LFOPC_H
 #define VS_OPTIM_LFOPC_H
 
-#include "optim.h"
+#include "optim_eval.h"
 
 /* The problem has been checked by vs_optim_minimize; res is initialised. */
 vs_status vs_optim_lfopc(const vs_optim_problem *p, const double *x0, const vs_optim_options *o,

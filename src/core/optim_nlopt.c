@@ -7,7 +7,7 @@
  * Bounds go to NLopt as bounds, raised to the problem's floor; the box is
  * applied again in the evaluation layer, so no point is ever evaluated
  * outside it. The result is the evaluation layer's answer (the best
- * feasible point seen, optim_fd.c), which is NLopt's own answer whenever
+ * feasible point seen, optim_eval.c), which is NLopt's own answer whenever
  * NLopt returns normally and its answer is feasible. Stopping: xtol_abs = eps_x·1e-3 (NLopt's
  * x tolerance is on the step, which is much finer than LFOP's εx on its
  * leap-frog step), ftol_rel = 1e-12, constraint tolerance 1e-8, and the

@@ -8,12 +8,12 @@
  *   nlopt.bobyqa  derivative-free quadratic models, bounds only: a problem
  *                 with g or h is refused (use nlopt.cobyla or lfopc)
  * Gradient-based ones get vehsim's forward differences (one batch of n + 1
- * points, optim_fd.c) or the problem's analytic gradients; evaluations are
+ * points, optim_eval.c) or the problem's analytic gradients; evaluations are
  * counted the same way as for LFOPC (every point, FD points included). */
 #ifndef VS_OPTIM_NLOPT_H
 #define VS_OPTIM_NLOPT_H
 
-#include "optim.h"
+#include "optim_eval.h"
 
 /* method: one of the "nlopt.*" names; the problem has been checked. */
 vs_status vs_optim_nlopt(const char *method, const vs_optim_problem *p, const double *x0,

@@ -17,7 +17,7 @@
 
 #include "check.h"
 #include "hs_problems.h"
-#include "optim.h"
+#include "optim_eval.h"
 
 typedef struct hs_user {
     const hs_problem *pb;

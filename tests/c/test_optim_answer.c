@@ -1,4 +1,4 @@
-/* test_optim_answer.c — what every optimiser returns (optim_fd.c): the best
+/* test_optim_answer.c — what every optimiser returns (optim_eval.c): the best
  * feasible point evaluated, or "no feasible point found" with the least
  * infeasible one; no point outside [max(lower, floor), upper] ever reaches
  * the callbacks, for every method on every Hock–Schittkowski problem, with
@@ -10,7 +10,7 @@
 
 #include "check.h"
 #include "hs_problems.h"
-#include "optim.h"
+#include "optim_eval.h"
 
 /* ---- the box: no evaluation outside it ------------------------------------------ */
 
