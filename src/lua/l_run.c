@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "batch.h"
 #include "pool.h"
 #include "run.h"
 #include "stats.h"
@@ -302,34 +303,22 @@ static int l_workers(lua_State *L)
     return 1;
 }
 
-typedef struct {
-    const vs_vehicle *vehicle;
-    const vs_route *route;
-    vs_sim_options options;
-    vs_run *run;
-    vs_status status;
-    vs_error err;
-} batch_job;
-
-static void run_batch_job(void *ctx, int i)
-{
-    batch_job *job = (batch_job *)ctx + i;
-    job->status = vs_simulate(job->vehicle, job->route, &job->options, &job->run, &job->err);
-}
-
 /* core.run.simulate_many{ {vehicle, route, opts}, ... } -> runs, errors:
- * the simulations run in parallel on the worker pool (no Lua while they
- * run); runs[i] is a run, or false with errors[i] the message. Options are
- * all checked before any simulation starts. */
+ * the simulations run in parallel on the worker pool (vs_simulate_many,
+ * batch.h; no Lua while they run); runs[i] is a run, or false with
+ * errors[i] the message. Options are all checked before any simulation
+ * starts. */
 static int l_simulate_many(lua_State *L)
 {
     vs_lua_check_table(L, 1);
     int n = (int)luaL_len(L, 1);
-    batch_job *jobs = lua_newuserdatauv(L, (size_t)(n > 0 ? n : 1) * sizeof *jobs, 0);
+    size_t slots = (size_t)(n > 0 ? n : 1);
+    vs_sim_job *jobs = lua_newuserdatauv(L, slots * sizeof *jobs, 0);
+    vs_sim_result *results = lua_newuserdatauv(L, slots * sizeof *results, 0);
     lua_createtable(L, n, 0); /* keeps vehicles and routes alive meanwhile */
     int keep = lua_gettop(L);
     for (int i = 0; i < n; i++) {
-        batch_job *job = &jobs[i];
+        vs_sim_job *job = &jobs[i];
         memset(job, 0, sizeof *job);
         if (lua_rawgeti(L, 1, i + 1) != LUA_TTABLE)
             return vs_lua_error(L, "simulate_many: job %d must be a table {vehicle, route, opts}", i + 1);
@@ -346,29 +335,31 @@ static int l_simulate_many(lua_State *L)
         lua_pop(L, 3);
     }
     vs_pool *pool = get_pool(L, 0);
+    vs_error err;
     vs_lua_watch_signals();
-    vs_pool_run(pool, n, run_batch_job, jobs); /* every job polls the stop request */
+    vs_simulate_many(jobs, n, pool, results, &err); /* per-job errors: below */
     if (vs_lua_unwatch_signals()) {
-        for (int i = 0; i < n; i++)
-            vs_run_free(jobs[i].run);
+        vs_sim_results_free(results, n);
         return vs_lua_error(L, "simulate_many: %d simulations stopped: interrupted", n);
     }
     lua_createtable(L, n, 0);
     lua_createtable(L, n, 0);
     for (int i = 0; i < n; i++) {
-        batch_job *job = &jobs[i];
-        if (job->status == VS_OK) {
+        vs_sim_result *res = &results[i];
+        if (res->status == VS_OK) {
             run_box *b = lua_newuserdatauv(L, sizeof *b, 1);
-            b->run = job->run;
+            b->run = res->run;
+            res->run = NULL;
             luaL_setmetatable(L, VS_RUN_MT);
             lua_rawgeti(L, keep, i + 1);
             lua_rawgeti(L, -1, 2);
             lua_setiuservalue(L, -3, 1);
             lua_pop(L, 1);
         } else {
-            vs_run_free(job->run);
+            vs_run_free(res->run);
+            res->run = NULL;
             lua_pushboolean(L, 0);
-            lua_pushstring(L, job->err.message);
+            lua_pushstring(L, res->err.message);
             lua_rawseti(L, -3, i + 1);
         }
         lua_rawseti(L, -3, i + 1);

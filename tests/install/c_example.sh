@@ -15,6 +15,14 @@ flags=${VEHSIM_TEST_CFLAGS:-}
 check "pkg-config knows vehsim $(pkg-config --modversion vehsim 2>&1)" pkg-config --exists vehsim vehsim-lua
 check "vehsim.pc Cflags point into the install" contains "$(pkg-config --cflags vehsim)" "-I$P/include"
 check "vehsim.pc Libs" contains "$(pkg-config --libs vehsim)" "-lvehsim"
+check "the umbrella header vehsim/vehsim.h is installed" [ -f "$P/include/vehsim/vehsim.h" ]
+for h in optim_eval.h optim_vec.h optim_lfopc.h optim_dynq.h optim_nlopt.h; do
+  check "the internal header $h is not installed" [ ! -e "$P/include/vehsim/$h" ]
+done
+# every header the umbrella includes is installed (it compiles below)
+for h in $(sed -n 's/^#include "\(.*\)"$/\1/p' "$SRC/src/core/vehsim.h"); do
+  [ -f "$P/include/vehsim/$h" ] || check "vehsim.h's $h is installed" false
+done
 
 # shellcheck disable=SC2046
 log=$("$CC" -std=c11 -Wall -Wextra -Werror $flags "$SRC/examples/simulate_vdv.c" \
@@ -32,6 +40,18 @@ mean=$(sed -n 's/^mean of the four VDV(4h) = \([0-9.]*\)$/\1/p' <<<"$out")
 check "the mean VDV(4h) is plausible ($mean)" in_range "$mean" 2 50
 check "four VDV lines" [ "$(grep -c '^VDV(4h) ' <<<"$out")" -eq 4 ]
 
+# several speeds: one batch on the worker pool (vs_simulate_many); its 30 km/h
+# run is the single run above, bit for bit, so its lines are the same text
+many=$("$tmp/simulate_vdv" "$DATA/vehicles/demo4x4.lua" "$DATA/data/roads/belgian_block.crg" 20 30 45 2>&1); rc=$?
+check "three speeds in one batch: exits 0" [ $rc -eq 0 ]
+check "three speeds: twelve VDV lines" [ "$(grep -c '^VDV(4h) ' <<<"$many")" -eq 12 ]
+check "three speeds: three means" [ "$(grep -c '^mean of the four' <<<"$many")" -eq 3 ]
+block30=$(awk '/ at 30 km\/h: /{p=1} p&&/^$/{exit} p' <<<"$many")
+check "the batch's 30 km/h run prints what the single run does" [ "$block30" = "$out" ]
+check "the three speeds' means differ" [ "$(grep '^mean of the four' <<<"$many" | sort -u | wc -l)" -eq 3 ]
+err=$("$tmp/simulate_vdv" "$DATA/vehicles/demo4x4.lua" "$DATA/data/roads/belgian_block.crg" 30 fast 2>&1); rc=$?
+check "a speed that is not a number: status 2 ($err)" [ $rc -eq 2 ]
+
 err=$("$tmp/simulate_vdv" "$tmp/missing.lua" "$DATA/data/roads/belgian_block.crg" 2>&1); rc=$?
 check "a missing vehicle file: status 1" [ $rc -eq 1 ]
 check "a missing vehicle file: says so" contains "$err" "cannot open vehicle file '$tmp/missing.lua'"
@@ -43,11 +63,10 @@ printf 'return os.exit(3)\n' > "$tmp/sandbox.lua"
 err=$("$tmp/simulate_vdv" "$tmp/sandbox.lua" "$DATA/data/roads/belgian_block.crg" 2>&1); rc=$?
 check "a vehicle file runs in the sandbox ($err)" [ $rc -eq 1 ]
 
-# the core alone, static: no Lua anywhere
+# the core alone, static, through the umbrella header: no Lua anywhere
 cat > "$tmp/core_only.c" <<'C'
 #include <stdio.h>
-#include <vehsim/road_gen.h>
-#include <vehsim/route.h>
+#include <vehsim/vehsim.h>
 int main(void)
 {
     vs_error err = {0};
