@@ -45,6 +45,14 @@ typedef vs_status (*vs_optim_batch_fn)(void *user, int count, const double *x, d
 typedef vs_status (*vs_optim_grad_fn)(void *user, const double *x, double *df, double *dg,
                                       double *dh, vs_error *err);
 
+/* Evaluate g[0..m-1] and h[0..r-1] alone at x (no f). Optional, with a
+ * gradient callback that gives df only: the evaluation layer then
+ * differences the constraints through this (forward steps of fd_step, or
+ * the relative sqrt(eps)·max(1, |x_k|) when fd_step <= 0), n calls per
+ * gradient, never f. */
+typedef vs_status (*vs_optim_constraints_fn)(void *user, const double *x, double *g, double *h,
+                                             vs_error *err);
+
 /* What the progress callback sees once per optimiser step (an LFOP step,
  * an NLopt gradient evaluation, a Dynamic-Q iteration). */
 typedef struct vs_optim_progress_info {
@@ -77,6 +85,8 @@ typedef struct vs_optim_problem {
     vs_optim_eval_fn eval;       /* required                                        */
     vs_optim_batch_fn batch;     /* optional: several points at once                */
     vs_optim_grad_fn gradient;   /* optional: analytic gradients (else differences) */
+    vs_optim_constraints_fn constraints; /* optional, with gradient: it gives df only,
+                                            dg and dh are differenced through this */
     void *user;                  /* passed to eval, batch, gradient                 */
     /* Forward-difference step Delta X (absolute; the thesis's default 0.05 for
      * normalised design variables, deliberately large against simulation

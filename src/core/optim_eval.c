@@ -306,6 +306,33 @@ static void bound_rows(const vs_optim_eval *e, vs_optim_point *pt, int gradient)
     }
 }
 
+/* With an analytic df and a constraints callback: dg and dh by forward
+ * differences of the constraints alone, from the values at pt->x just
+ * evaluated (n calls, no f). Always forward and not held in the box: the
+ * constraints of an analytic problem are defined beyond its bounds (the
+ * behaviour of the Lua binding, which did this before the core did). */
+static vs_status constraint_gradients(vs_optim_eval *e, vs_optim_point *pt, vs_error *err)
+{
+    const vs_optim_problem *p = e->p;
+    const int n = e->n, m = e->m, r = e->r;
+    double *xs = e->xs, *g1 = e->gs, *h1 = e->hs; /* the FD batch's scratch: unused here */
+    for (int k = 0; k < n; k++) {
+        memcpy(xs, pt->x, (size_t)n * sizeof *xs);
+        double step = p->fd_step > 0 ? p->fd_step : sqrt(DBL_EPSILON) * fmax(1.0, fabs(pt->x[k]));
+        volatile double moved = pt->x[k] + step; /* the step as represented */
+        xs[k] = moved;
+        step = moved - pt->x[k];
+        vs_status st = p->constraints(p->user, xs, g1, h1, err);
+        if (st != VS_OK)
+            return st;
+        for (int j = 0; j < m; j++)
+            pt->dg[(size_t)j * n + k] = (g1[j] - pt->g[j]) / step;
+        for (int j = 0; j < r; j++)
+            pt->dh[(size_t)j * n + k] = (h1[j] - pt->h[j]) / step;
+    }
+    return VS_OK;
+}
+
 vs_status vs_optim_eval_point(vs_optim_eval *e, const double *x, int gradient,
                               vs_optim_point *pt, vs_error *err)
 {
@@ -321,6 +348,8 @@ vs_status vs_optim_eval_point(vs_optim_eval *e, const double *x, int gradient,
             return st;
         if (gradient) {
             st = p->gradient(p->user, pt->x, pt->df, pt->dg, pt->dh, err);
+            if (st == VS_OK && p->constraints && m + r > 0)
+                st = constraint_gradients(e, pt, err);
             e->gradients++;
             if (st != VS_OK)
                 return st;

@@ -20,11 +20,10 @@
  * is the core's default, one point after another. Lua errors inside the
  * callbacks are caught (lua_pcall), the core stops cleanly, its memory is
  * freed, and only then is the error raised. A `gradient` gives ∇f; the
- * constraints' gradients are then forward differences of the constraint
- * functions alone (no f evaluations). fd_step defaults to the relative
+ * core then differences the constraint functions alone (no f evaluations;
+ * vs_optim_problem.constraints). fd_step defaults to the relative
  * √ε·max(1, |x|) (smooth Lua functions); the vehicle layer passes the
  * thesis's 0.05 and its floor. */
-#include <float.h>
 #include <limits.h>
 #include <math.h>
 #include <stdlib.h>
@@ -37,7 +36,6 @@ typedef struct lua_problem {
     lua_State *L;
     int f, grad, ineq, eq, progress, batch; /* stack indices (0: absent) */
     int n, m, r;
-    double fd_step;
     int failed;                      /* a Lua error is on the registry */
 } lua_problem;
 
@@ -240,33 +238,13 @@ static vs_status lua_gradient(void *user, const double *x, double *df, double *d
         }
     }
     lua_pop(L, 1);
-    if (lp->m + lp->r == 0)
-        return VS_OK;
-    /* constraint gradients: forward differences of the constraints alone */
-    double *xs = malloc((size_t)n * sizeof *xs), *g0 = malloc((size_t)(lp->m + 1) * sizeof *g0);
-    double *h0 = malloc((size_t)(lp->r + 1) * sizeof *h0), *g1 = malloc((size_t)(lp->m + 1) * sizeof *g1);
-    double *h1 = malloc((size_t)(lp->r + 1) * sizeof *h1);
-    vs_status st = (xs && g0 && h0 && g1 && h1) ? VS_OK : vs_error_set(err, VS_ERR_MEMORY, "out of memory");
-    if (st == VS_OK)
-        st = constraint_values(lp, x, g0, h0, err);
-    for (int k = 0; k < n && st == VS_OK; k++) {
-        memcpy(xs, x, (size_t)n * sizeof *xs);
-        double step = lp->fd_step > 0 ? lp->fd_step : sqrt(DBL_EPSILON) * fmax(1.0, fabs(x[k]));
-        volatile double moved = x[k] + step;
-        xs[k] = moved;
-        step = moved - x[k];
-        st = constraint_values(lp, xs, g1, h1, err);
-        for (int j = 0; j < lp->m && st == VS_OK; j++)
-            dg[(size_t)j * n + k] = (g1[j] - g0[j]) / step;
-        for (int j = 0; j < lp->r && st == VS_OK; j++)
-            dh[(size_t)j * n + k] = (h1[j] - h0[j]) / step;
-    }
-    free(xs);
-    free(g0);
-    free(h0);
-    free(g1);
-    free(h1);
-    return st;
+    (void)dg, (void)dh; /* differenced by the core through lua_constraints */
+    return VS_OK;
+}
+
+static vs_status lua_constraints(void *user, const double *x, double *g, double *h, vs_error *err)
+{
+    return constraint_values(user, x, g, h, err);
 }
 
 /* One optimiser step as a Lua table (progress callbacks and result.history). */
@@ -571,12 +549,12 @@ static int l_minimize(lua_State *L)
     vs_optim_problem_init(&p, lp.n, lp.m, lp.r);
     p.fd_step = option(L, opts, "fd_step", 0); /* relative step: see the header */
     p.floor = option(L, opts, "floor", -INFINITY);
-    lp.fd_step = p.fd_step;
     p.lower = lower;
     p.upper = upper;
     p.eval = lua_eval;
     p.batch = lp.batch ? lua_batch : NULL;
     p.gradient = lp.grad ? lua_gradient : NULL;
+    p.constraints = lp.grad ? lua_constraints : NULL;
     p.user = &lp;
     if (lp.progress) {
         p.progress = lua_progress;
