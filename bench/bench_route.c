@@ -27,7 +27,7 @@ int main(void)
     vs_route *r;
     vs_error err;
     double t0 = now();
-    if (vs_route_new(&r, x, y, N, VS_ROUTE_REFUSE, "bench", &err) != VS_OK) {
+    if (vs_route_new(x, y, N, VS_ROUTE_REFUSE, "bench", &r, &err) != VS_OK) {
         fprintf(stderr, "%s\n", err.message);
         return 1;
     }

@@ -42,7 +42,7 @@ int main(void)
     vs_profile prof;
     vs_route *road;
     if (vs_road_iso8608(&p, &prof, &err) != VS_OK ||
-        vs_route_from_profile(&road, &prof, VS_ROUTE_REFUSE, "bench road", &err) != VS_OK) {
+        vs_route_from_profile(&prof, VS_ROUTE_REFUSE, "bench road", &road, &err) != VS_OK) {
         fprintf(stderr, "%s\n", err.message);
         return 1;
     }

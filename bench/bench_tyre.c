@@ -105,17 +105,17 @@ int main(void)
     vs_profile p;
     vs_route *level = NULL, *bump = NULL, *iso = NULL;
     if (vs_road_level(400, 0.05, &p, &err) != VS_OK ||
-        vs_route_from_profile(&level, &p, VS_ROUTE_REFUSE, "level", &err) != VS_OK)
+        vs_route_from_profile(&p, VS_ROUTE_REFUSE, "level", &level, &err) != VS_OK)
         goto fail;
     vs_profile_free(&p);
     if (vs_road_half_round(10, 0.2, 30, 0.001, &p, &err) != VS_OK ||
-        vs_route_from_profile(&bump, &p, VS_ROUTE_REFUSE, "half-round", &err) != VS_OK)
+        vs_route_from_profile(&p, VS_ROUTE_REFUSE, "half-round", &bump, &err) != VS_OK)
         goto fail;
     vs_profile_free(&p);
     vs_iso8608 g = {.length = 400, .dx = 0.05, .n_min = 0.01, .n_max = 4, .fade = 5,
                     .lead_in = 10, .run_out = 20, .seed = 2200};
     if (vs_iso8608_class_gd("D", &g.gd_n0, &err) != VS_OK || vs_road_iso8608(&g, &p, &err) != VS_OK ||
-        vs_route_from_profile(&iso, &p, VS_ROUTE_REFUSE, "ISO 8608 D", &err) != VS_OK)
+        vs_route_from_profile(&p, VS_ROUTE_REFUSE, "ISO 8608 D", &iso, &err) != VS_OK)
         goto fail;
     vs_profile_free(&p);
 

@@ -50,7 +50,7 @@ static vs_status make_road(const char *path, vs_route **route, vs_error *err)
     if (s == VS_OK)
         s = vs_road_concat(&road, &tail, &road, err);
     if (s == VS_OK)
-        s = vs_route_from_profile(route, &road, VS_ROUTE_NUDGE, path, err);
+        s = vs_route_from_profile(&road, VS_ROUTE_NUDGE, path, route, err);
     vs_profile_free(&road);
     vs_profile_free(&lead);
     vs_profile_free(&tail);

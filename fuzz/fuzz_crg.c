@@ -81,7 +81,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         require(s == VS_OK, "a section inside [v_right, v_left] is read", err.message);
         check_section(g, &p);
         vs_route *r = NULL;
-        s = vs_route_from_profile(&r, &p, VS_ROUTE_REFUSE, NAME, &err);
+        s = vs_route_from_profile(&p, VS_ROUTE_REFUSE, NAME, &r, &err);
         require(s == VS_OK || s == VS_ERR_INPUT, "a route from a section builds or says why",
                 err.message);
         vs_route_free(r);

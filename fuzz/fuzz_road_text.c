@@ -81,7 +81,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (int dup = 0; dup < 2; dup++) {
         vs_route *r = NULL;
         err.message[0] = '\0';
-        s = vs_route_from_profile(&r, &p, dup ? VS_ROUTE_REFUSE : VS_ROUTE_NUDGE, NAME, &err);
+        s = vs_route_from_profile(&p, dup ? VS_ROUTE_REFUSE : VS_ROUTE_NUDGE, NAME, &r, &err);
         /* dup == 1: refusal (the default of the Lua layer) */
         if (s != VS_OK) {
             require(r == NULL, "a failed route is NULL", NULL);

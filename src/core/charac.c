@@ -84,8 +84,8 @@ int vs_charac_is_zero(const vs_charac *ch)
     return 1;
 }
 
-vs_status vs_charac_scale(vs_charac *out, const vs_charac *in, const double fx[6],
-                          const double fc[6], const char *what, vs_error *err)
+vs_status vs_charac_scale(const vs_charac *in, const double fx[6], const double fc[6],
+                          const char *what, vs_charac *out, vs_error *err)
 {
     double x[6], c[6];
     for (int i = 0; i < 6; i++) {

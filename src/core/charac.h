@@ -39,8 +39,8 @@ int vs_charac_is_zero(const vs_charac *ch);
 /* Multiply x[i] by fx[i] and c[i] by fc[i] (either array may be NULL for "all
  * ones"), then validate as vs_charac_init does: a scaling that puts the
  * abscissas out of order is an error, never a silent clamp. */
-vs_status vs_charac_scale(vs_charac *out, const vs_charac *in, const double fx[6],
-                          const double fc[6], const char *what, vs_error *err);
+vs_status vs_charac_scale(const vs_charac *in, const double fx[6], const double fc[6],
+                          const char *what, vs_charac *out, vs_error *err);
 
 /* Force at deflection x (eqs. 2.1-2.6). */
 static inline double vs_charac_eval(const vs_charac *ch, double x)

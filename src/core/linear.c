@@ -124,7 +124,7 @@ static vs_status bump_route(const vs_linear *lin, int i, double height, vs_route
     y[n++] = 0.0;
     x[n] = hi + 1.0;
     y[n++] = 0.0;
-    return vs_route_new(out, x, y, (size_t)n, VS_ROUTE_REFUSE, "linearisation road", err);
+    return vs_route_new(x, y, (size_t)n, VS_ROUTE_REFUSE, "linearisation road", out, err);
 }
 
 /* Columns of B_h and D_h: the road height under wheel i, ±STEP_ROAD. */

@@ -235,14 +235,14 @@ int vs_route_wild(const vs_route *r)
     return r->overshoot > VS_ROUTE_OVERSHOOT_REL * fmax(r->range_max - r->range_min, 1e-3);
 }
 
-vs_status vs_route_new(vs_route **out, const double *x, const double *y, size_t n,
-                       vs_route_duplicates dup, const char *what, vs_error *err)
+vs_status vs_route_new(const double *x, const double *y, size_t n, vs_route_duplicates dup,
+                       const char *what, vs_route **out, vs_error *err)
 {
     return route_build(out, x, y, NULL, n, dup, what, err);
 }
 
-vs_status vs_route_from_profile(vs_route **out, const vs_profile *p,
-                                vs_route_duplicates dup, const char *what, vs_error *err)
+vs_status vs_route_from_profile(const vs_profile *p, vs_route_duplicates dup, const char *what,
+                                vs_route **out, vs_error *err)
 {
     return route_build(out, p->x, p->y, p->line, p->n, dup, what, err);
 }

@@ -59,12 +59,12 @@ int vs_route_wild(const vs_route *r);
 /* Build a route from n points (copied; the input need not be sorted). `what`
  * names the source in messages. Fails on n < 3, non-finite values, or (with
  * VS_ROUTE_REFUSE) duplicates. */
-vs_status vs_route_new(vs_route **out, const double *x, const double *y, size_t n,
-                       vs_route_duplicates dup, const char *what, vs_error *err);
+vs_status vs_route_new(const double *x, const double *y, size_t n, vs_route_duplicates dup,
+                       const char *what, vs_route **out, vs_error *err);
 
 /* Same, taking the points of a profile (the profile is not consumed). */
-vs_status vs_route_from_profile(vs_route **out, const vs_profile *p,
-                                vs_route_duplicates dup, const char *what, vs_error *err);
+vs_status vs_route_from_profile(const vs_profile *p, vs_route_duplicates dup, const char *what,
+                                vs_route **out, vs_error *err);
 
 void vs_route_free(vs_route *route);
 

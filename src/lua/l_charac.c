@@ -121,7 +121,7 @@ static int charac_scaled(lua_State *L)
     const double *px = scale_factors(L, "x", fx), *pc = scale_factors(L, "c", fc);
     vs_charac out;
     vs_error err;
-    if (vs_charac_scale(&out, ch, px, pc, "scaled characteristic", &err) != VS_OK)
+    if (vs_charac_scale(ch, px, pc, "scaled characteristic", &out, &err) != VS_OK)
         return vs_lua_raise(L, &err);
     vs_lua_push_charac(L, &out);
     return 1;

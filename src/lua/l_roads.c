@@ -90,7 +90,7 @@ static int push_generated(lua_State *L, vs_status s, vs_profile *p, const vs_err
         return vs_lua_raise(L, gen_err);
     vs_route *r;
     vs_error err;
-    s = vs_route_from_profile(&r, p, VS_ROUTE_REFUSE, what, &err);
+    s = vs_route_from_profile(p, VS_ROUTE_REFUSE, what, &r, &err);
     vs_profile_free(p);
     if (s != VS_OK)
         return vs_lua_raise(L, &err);
@@ -232,7 +232,7 @@ static int road_concat(lua_State *L)
         owned = 1;
     }
     vs_route *r;
-    vs_status s = vs_route_from_profile(&r, &acc, VS_ROUTE_REFUSE, "concatenated route", &err);
+    vs_status s = vs_route_from_profile(&acc, VS_ROUTE_REFUSE, "concatenated route", &r, &err);
     vs_profile_free(&acc);
     if (s != VS_OK)
         return vs_lua_raise(L, &err);
@@ -298,7 +298,7 @@ static int road_crg(lua_State *L)
     for (size_t i = 0; i < p.n; i++)
         p.y[i] += offset;
     vs_route *r;
-    s = vs_route_from_profile(&r, &p, VS_ROUTE_REFUSE, path, &err);
+    s = vs_route_from_profile(&p, VS_ROUTE_REFUSE, path, &r, &err);
     vs_profile_free(&p);
     if (s != VS_OK)
         return vs_lua_raise(L, &err);

@@ -67,7 +67,7 @@ static int push_profile_as_route(lua_State *L, vs_profile *p, vs_route_duplicate
 {
     vs_route *r;
     vs_error err;
-    vs_status s = vs_route_from_profile(&r, p, dup, what, &err);
+    vs_status s = vs_route_from_profile(p, dup, what, &r, &err);
     vs_profile_free(p);
     if (s != VS_OK)
         return vs_lua_raise(L, &err);
@@ -89,7 +89,7 @@ static int route_new(lua_State *L)
         return vs_lua_error(L, "route: x has %d points but y has %d", (int)nx, (int)ny);
     vs_route *r;
     vs_error err;
-    if (vs_route_new(&r, x, y, nx, dup, "route", &err) != VS_OK)
+    if (vs_route_new(x, y, nx, dup, "route", &r, &err) != VS_OK)
         return vs_lua_raise(L, &err);
     warn_nudged(L, r, "route");
     vs_lua_push_route(L, r);

@@ -47,7 +47,7 @@ static vs_route *step_road(void)
     double x[] = {0, 10, 10.2, 60}, y[] = {0, 0, 0.05, 0.05};
     vs_route *r = NULL;
     vs_error err;
-    CHECK(vs_route_new(&r, x, y, 4, VS_ROUTE_NUDGE, "step", &err) == VS_OK);
+    CHECK(vs_route_new(x, y, 4, VS_ROUTE_NUDGE, "step", &r, &err) == VS_OK);
     return r;
 }
 

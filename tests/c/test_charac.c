@@ -99,14 +99,14 @@ static void test_scaling(void)
     vs_error err;
     CHECK(vs_charac_init(&ch, X, C, "damper", NULL) == VS_OK);
     const double fc[6] = {2, 2, 2, 0.5, 0.5, 0.5};
-    CHECK(vs_charac_scale(&scaled, &ch, NULL, fc, "damper", &err) == VS_OK);
+    CHECK(vs_charac_scale(&ch, NULL, fc, "damper", &scaled, &err) == VS_OK);
     for (double x = -6; x <= 6; x += 0.1) {
         double f = vs_charac_eval(&ch, x);
         CHECK_NEAR(vs_charac_eval(&scaled, x), x < 0 ? 2 * f : 0.5 * f, 1e-8);
     }
     /* scaling x3 by 20 puts it beyond x2: refused, not clamped */
     const double fx[6] = {1, 1, 20, 1, 1, 1};
-    CHECK(vs_charac_scale(&scaled, &ch, fx, NULL, "damper of axle 1", &err) == VS_ERR_INPUT);
+    CHECK(vs_charac_scale(&ch, fx, NULL, "damper of axle 1", &scaled, &err) == VS_ERR_INPUT);
     CHECK_CONTAINS(err.message, "damper of axle 1");
     CHECK_CONTAINS(err.message, "out of order");
     CHECK_CONTAINS(err.message, "x2 = -2.5");

@@ -143,7 +143,7 @@ static void test_roads(void)
         }
         expect(r->name, s, VS_OK, e.message, NULL, NULL);
         vs_route *rt = NULL;
-        s = vs_route_from_profile(&rt, &p, r->dup, "hostile.txt", &e);
+        s = vs_route_from_profile(&p, r->dup, "hostile.txt", &rt, &e);
         expect(r->name, s, r->want_route, e.message, r->f1, r->f2);
         CHECK((rt == NULL) == (s != VS_OK));
         vs_route_free(rt);
@@ -156,7 +156,8 @@ static void test_roads(void)
     const char *dups = "5 0\n1 0\n3 0.1\n1 0.2\n";
     CHECK(vs_profile_parse_text(dups, strlen(dups), "hostile.txt", &p, &e) == VS_OK);
     vs_route *rt = NULL;
-    expect("unsorted with duplicates, nudged", vs_route_from_profile(&rt, &p, VS_ROUTE_NUDGE, "hostile.txt", &e),
+    expect("unsorted with duplicates, nudged", vs_route_from_profile(&p, VS_ROUTE_NUDGE,
+                                                                     "hostile.txt", &rt, &e),
            VS_OK, e.message, NULL, NULL);
     if (rt) {
         CHECK(rt->n == 4 && rt->nudged == 1);
@@ -190,7 +191,7 @@ static void test_roads(void)
     rt = NULL;
     if (s == VS_OK) {
         CHECK(p.n == N);
-        s = vs_route_from_profile(&rt, &p, VS_ROUTE_REFUSE, path, &e);
+        s = vs_route_from_profile(&p, VS_ROUTE_REFUSE, path, &rt, &e);
         expect("10^6 points route", s, VS_OK, e.message, NULL, NULL);
         if (rt) {
             double h = vs_route_height(rt, NULL, 0.01 * 777777.5);

@@ -96,7 +96,7 @@ static void test_speed_and_memory(void)
     const double x[] = {0, 50, 100}, y[] = {0, 0.01, 0};
     vs_route *road = NULL;
     vs_error e = {0};
-    CHECK(vs_route_new(&road, x, y, 3, VS_ROUTE_REFUSE, "road", &e) == VS_OK);
+    CHECK(vs_route_new(x, y, 3, VS_ROUTE_REFUSE, "road", &road, &e) == VS_OK);
     vs_sim_options o;
     const double speeds[] = {0.0, -1e-12, -8.3, -1e300};
     for (int i = 0; i < 4; i++) {
@@ -295,7 +295,7 @@ static void test_duplicates(void)
     for (size_t i = 0; i < sizeof files / sizeof files[0]; i++) {
         vs_profile p;
         CHECK(vs_profile_parse_text(files[i].text, strlen(files[i].text), "dup.txt", &p, &e) == VS_OK);
-        CHECK(vs_route_from_profile(&r, &p, VS_ROUTE_REFUSE, "dup.txt", &e) == VS_ERR_INPUT);
+        CHECK(vs_route_from_profile(&p, VS_ROUTE_REFUSE, "dup.txt", &r, &e) == VS_ERR_INPUT);
         CHECK_CONTAINS(e.message, "dup.txt: ");
         CHECK_CONTAINS(e.message, files[i].f1);
         CHECK_CONTAINS(e.message, files[i].f2);
@@ -304,9 +304,9 @@ static void test_duplicates(void)
     }
     /* arrays name the points; an equal repeat is merged */
     const double x[] = {0, 1, 1, 2, 3}, y_same[] = {0, 0.1, 0.1, 0, 0}, y_diff[] = {0, 0.1, 0.2, 0, 0};
-    CHECK(vs_route_new(&r, x, y_diff, 5, VS_ROUTE_REFUSE, "road", &e) == VS_ERR_INPUT);
+    CHECK(vs_route_new(x, y_diff, 5, VS_ROUTE_REFUSE, "road", &r, &e) == VS_ERR_INPUT);
     CHECK_CONTAINS(e.message, "y = 0.1 (point 2) and y = 0.2 (point 3)");
-    CHECK(vs_route_new(&r, x, y_same, 5, VS_ROUTE_REFUSE, "road", &e) == VS_OK);
+    CHECK(vs_route_new(x, y_same, 5, VS_ROUTE_REFUSE, "road", &r, &e) == VS_OK);
     if (r) {
         CHECK(r->n == 4 && r->merged == 1 && r->nudged == 0);
         vs_route_free(r);
@@ -319,8 +319,8 @@ static void test_duplicates(void)
     struct { double step; double at_least; } steps[] = {{1e-5, 1e-3}, {0.05, 10.0}};
     for (int k = 0; k < 2; k++) {
         double ys[8] = {0, 0, 0, 0, steps[k].step, steps[k].step, steps[k].step, steps[k].step};
-        CHECK(vs_route_new(&r, xs, ys, 8, VS_ROUTE_REFUSE, "kerb", &e) == VS_ERR_INPUT);
-        CHECK(vs_route_new(&r, xs, ys, 8, VS_ROUTE_NUDGE, "kerb", &e) == VS_OK);
+        CHECK(vs_route_new(xs, ys, 8, VS_ROUTE_REFUSE, "kerb", &r, &e) == VS_ERR_INPUT);
+        CHECK(vs_route_new(xs, ys, 8, VS_ROUTE_NUDGE, "kerb", &r, &e) == VS_OK);
         if (!r)
             continue;
         CHECK(r->nudged == 1 && vs_route_wild(r));
@@ -334,7 +334,7 @@ static void test_duplicates(void)
     /* the overshoot found is the spline's true extreme: compare with a dense
      * sampling of the route through vs_route_eval (an independent evaluation) */
     const double bx[] = {0, 1, 1.5, 2, 10}, by[] = {0, 0, 0.05, 0, 0};
-    CHECK(vs_route_new(&r, bx, by, 5, VS_ROUTE_NUDGE, "bump", &e) == VS_OK);
+    CHECK(vs_route_new(bx, by, 5, VS_ROUTE_NUDGE, "bump", &r, &e) == VS_OK);
     if (r) {
         double lowest = 0, at = 0;
         for (int i = 0; i <= 100000; i++) {
@@ -349,7 +349,7 @@ static void test_duplicates(void)
         CHECK_NEAR(r->overshoot_x, at, 1e-3);
         vs_route_free(r);
     }
-    CHECK(vs_route_new(&r, bx, by, 5, VS_ROUTE_REFUSE, "bump", &e) == VS_ERR_INPUT);
+    CHECK(vs_route_new(bx, by, 5, VS_ROUTE_REFUSE, "bump", &r, &e) == VS_ERR_INPUT);
     CHECK_CONTAINS(e.message, "bump: the spline through the points swings to y = -0.2286 m");
     rows += 2;
     /* well-spaced data passes: a sine road, a ramp */
@@ -358,7 +358,7 @@ static void test_duplicates(void)
         sx[i] = 0.1 * i;
         sy[i] = 0.02 * sin(0.7 * i);
     }
-    CHECK(vs_route_new(&r, sx, sy, 200, VS_ROUTE_REFUSE, "sine", &e) == VS_OK);
+    CHECK(vs_route_new(sx, sy, 200, VS_ROUTE_REFUSE, "sine", &r, &e) == VS_OK);
     if (r)
         CHECK(r->overshoot < 0.01 * 0.04);
     vs_route_free(r);

@@ -208,7 +208,7 @@ static void check_frf_against_simulation(const vs_vehicle *vp, const char *label
         vs_profile p = {0};
         CHECK(vs_road_sine(lead, amp, wl, ceil((t_end * speed) / wl) + 2, 5.0, &p, &err) == VS_OK);
         vs_route *route;
-        CHECK(vs_route_new(&route, p.x, p.y, p.n, VS_ROUTE_REFUSE, "sine", &err) == VS_OK);
+        CHECK(vs_route_new(p.x, p.y, p.n, VS_ROUTE_REFUSE, "sine", &route, &err) == VS_OK);
         vs_profile_free(&p);
         vs_sim_options so;
         vs_sim_options_default(&so);
@@ -273,7 +273,7 @@ static vs_route *periodic_iso_road(double length, uint64_t seed, vs_error *err)
         y[lead + k] = w * field.y[k % field.n];
     }
     vs_route *route = NULL;
-    vs_route_new(&route, x, y, n + lead, VS_ROUTE_REFUSE, "iso", err);
+    vs_route_new(x, y, n + lead, VS_ROUTE_REFUSE, "iso", &route, err);
     free(x);
     free(y);
     vs_profile_free(&field);

@@ -212,7 +212,7 @@ static vs_route *smooth_road(void)
         y[i] = 0.01 * c * c;
     }
     vs_route *r;
-    vs_route_new(&r, x, y, N, VS_ROUTE_REFUSE, "smooth road", NULL);
+    vs_route_new(x, y, N, VS_ROUTE_REFUSE, "smooth road", &r, NULL);
     return r;
 }
 

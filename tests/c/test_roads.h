@@ -11,7 +11,7 @@ static inline vs_route *route_of(vs_status s, vs_profile *p)
     vs_route *r = NULL;
     vs_error err;
     if (s == VS_OK)
-        vs_route_from_profile(&r, p, VS_ROUTE_REFUSE, "test road", &err);
+        vs_route_from_profile(p, VS_ROUTE_REFUSE, "test road", &r, &err);
     vs_profile_free(p);
     return r;
 }

@@ -14,7 +14,7 @@ static vs_route *make(const double *x, const double *y, size_t n)
 {
     vs_route *r = NULL;
     vs_error err;
-    if (vs_route_new(&r, x, y, n, VS_ROUTE_REFUSE, "test road", &err) != VS_OK)
+    if (vs_route_new(x, y, n, VS_ROUTE_REFUSE, "test road", &r, &err) != VS_OK)
         fprintf(stderr, "unexpected: %s\n", err.message);
     return r;
 }
@@ -168,10 +168,10 @@ static void test_sorting_and_duplicates(void)
     const double x[] = {2, 0, 1, 1, 3}, y[] = {4, 0, 1, 2, 9};
     vs_route *r = NULL;
     vs_error err;
-    CHECK(vs_route_new(&r, x, y, 5, VS_ROUTE_REFUSE, "editor road", &err) == VS_ERR_INPUT);
+    CHECK(vs_route_new(x, y, 5, VS_ROUTE_REFUSE, "editor road", &r, &err) == VS_ERR_INPUT);
     CHECK_CONTAINS(err.message, "editor road: x = 1 appears more than once with different heights, "
                                 "y = 1 (point 3) and y = 2 (point 4)");
-    CHECK(vs_route_new(&r, x, y, 5, VS_ROUTE_NUDGE, "editor road", &err) == VS_OK);
+    CHECK(vs_route_new(x, y, 5, VS_ROUTE_NUDGE, "editor road", &r, &err) == VS_OK);
     CHECK(r->nudged == 1);
     CHECK_NEAR(r->x[0], 0, 0);
     CHECK_NEAR(r->x[1], 1, 0);
@@ -181,13 +181,13 @@ static void test_sorting_and_duplicates(void)
     vs_route_free(r);
 
     const double x2[] = {0, 1}, y2[] = {0, 0};
-    CHECK(vs_route_new(&r, x2, y2, 2, VS_ROUTE_NUDGE, "short", &err) == VS_ERR_INPUT);
+    CHECK(vs_route_new(x2, y2, 2, VS_ROUTE_NUDGE, "short", &r, &err) == VS_ERR_INPUT);
     CHECK_CONTAINS(err.message, "short: 2 points, a road needs at least 3");
     const double x3[] = {0, 1, NAN}, y3[] = {0, 0, 0};
-    CHECK(vs_route_new(&r, x3, y3, 3, VS_ROUTE_NUDGE, "nan road", &err) == VS_ERR_INPUT);
+    CHECK(vs_route_new(x3, y3, 3, VS_ROUTE_NUDGE, "nan road", &r, &err) == VS_ERR_INPUT);
     CHECK_CONTAINS(err.message, "point 3");
     const double x4[] = {0, 1, 2}, y4[] = {0, 1e300, 0};
-    CHECK(vs_route_new(&r, x4, y4, 3, VS_ROUTE_NUDGE, "huge road", &err) == VS_ERR_INPUT);
+    CHECK(vs_route_new(x4, y4, 3, VS_ROUTE_NUDGE, "huge road", &r, &err) == VS_ERR_INPUT);
     CHECK_CONTAINS(err.message, "not a road");
 }
 

@@ -41,7 +41,7 @@ static void test_ray(void)
 {
     const double x[] = {0, 1, 2, 3}, y[] = {0, 0, 0, 0};
     vs_route *r;
-    vs_route_new(&r, x, y, 4, VS_ROUTE_REFUSE, "flat", NULL);
+    vs_route_new(x, y, 4, VS_ROUTE_REFUSE, "flat", &r, NULL);
     double s;
     /* from (1, 1) down at 45°: hits (2, 0) after √2 */
     CHECK(vs_route_ray(r, NULL, 1, 1, sqrt(0.5), -sqrt(0.5), 2, &s));

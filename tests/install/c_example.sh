@@ -73,7 +73,7 @@ int main(void)
     vs_profile p = {0};
     vs_route *r = NULL;
     if (vs_road_half_round(5.0, 0.1, 5.0, 0.01, &p, &err) != VS_OK ||
-        vs_route_from_profile(&r, &p, VS_ROUTE_NUDGE, "half-round", &err) != VS_OK) {
+        vs_route_from_profile(&p, VS_ROUTE_NUDGE, "half-round", &r, &err) != VS_OK) {
         fprintf(stderr, "%s\n", err.message);
         return 1;
     }
