@@ -522,113 +522,81 @@ static int last_data_line(const parser *p, size_t pos)
 
 /* Read text data into vals (rows x nch, row-major), growing it; nu_want = 0
  * means "as many rows as there are". */
-static vs_status read_text(parser *p, size_t nu_want, double **vals, size_t *nu_out)
+/* read_text: enough lines for the promised rows? (before allocating) */
+static vs_status text_enough_lines(const parser *p, size_t nu_want, size_t per)
 {
-    const size_t w = p->is_double ? 20 : 10, per = p->is_double ? 4 : 8, nch = p->nch;
-    size_t pos = p->data_off, line = p->data_line - 1;
-    if (nu_want) { /* enough lines for the promised rows? (before allocating) */
-        size_t lines = 1, need;
-        for (const char *c = p->buf + pos, *e = p->buf + p->len;
-             (c = memchr(c, '\n', (size_t)(e - c))) != NULL; c++)
-            lines++;
-        need = p->is_long ? nu_want * ((nch + per - 1) / per) : (nu_want * nch + per - 1) / per;
-        if (lines < need)
-            return vs_error_set(p->err, VS_ERR_FORMAT,
-                                "OpenCRG file '%s' line %zu: truncated data: expected %zu rows "
-                                "(reference_line_start_u/end_u/increment) in %zu lines, the "
-                                "file has %zu data lines",
-                                p->name, p->data_line, nu_want, need, lines);
+    size_t lines = 1, need;
+    for (const char *c = p->buf + p->data_off, *e = p->buf + p->len;
+         (c = memchr(c, '\n', (size_t)(e - c))) != NULL; c++)
+        lines++;
+    need = p->is_long ? nu_want * ((p->nch + per - 1) / per) : (nu_want * p->nch + per - 1) / per;
+    if (lines < need)
+        return vs_error_set(p->err, VS_ERR_FORMAT,
+                            "OpenCRG file '%s' line %zu: truncated data: expected %zu rows "
+                            "(reference_line_start_u/end_u/increment) in %zu lines, the "
+                            "file has %zu data lines",
+                            p->name, p->data_line, nu_want, need, lines);
+    return VS_OK;
+}
+
+/* read_text: the shape of one data line s[0..n) of `fields` fields of w
+ * characters, `want` expected (pos: where the next line starts). */
+static vs_status text_line_shape(parser *p, const char *s, size_t n, size_t line, size_t pos,
+                                 size_t nu_want, size_t w, size_t fields, size_t want)
+{
+    /* numbers are right-aligned in their fields: a short last field was cut
+     * (a '*' placeholder may be left-aligned, its blanks trimmed) */
+    if (n % w != 0 && !memchr(s + (fields - 1) * w, '*', n % w)) {
+        char a[96], b[64];
+        snprintf(a, sizeof a, "%zu characters (field %zu of %zu)", n % w, n / w + 1, fields);
+        snprintf(b, sizeof b, "%zu", w);
+        return fail_line(p, VS_ERR_FORMAT, line, "data field: the last field has only %s, "
+                         "a field is %s characters wide (a truncated file?)", a, b);
     }
-    size_t cap_rows = nu_want ? nu_want : 1024, rows = 0;
-    double *v = malloc(cap_rows * nch * sizeof *v);
-    if (!v)
+    if (!p->is_long && fields < want && !last_data_line(p, pos)) {
+        char a[96];
+        snprintf(a, sizeof a, "%zu of %zu fields", fields, want);
+        return fail_line(p, VS_ERR_FORMAT, line, "data record: %s; only the last record may "
+                         "be short%s", a, NULL);
+    }
+    if (!nu_want && pos >= p->len && p->buf[p->len - 1] != '\n') {
+        /* without reference_line_end_u the row count cannot be checked: a file
+         * whose data stops mid-line was cut, and how much is missing is unknown */
+        return fail_line(p, VS_ERR_FORMAT, line, "data: the file ends in the middle of a line "
+                         "and gives no reference_line_end_u to count the rows against (a "
+                         "truncated file?)%s%s", "", NULL);
+    }
+    if (p->is_long ? fields != want : fields > want) {
+        char a[96], b[64];
+        snprintf(a, sizeof a, "%zu fields of %zu characters", want, w);
+        snprintf(b, sizeof b, "%zu (%zu characters)", fields, n);
+        return fail_line(p, VS_ERR_FORMAT, line, "data row: expected %s, found %s", a, b);
+    }
+    return VS_OK;
+}
+
+/* read_text: room for twice the rows, under the cap on grid cells. */
+static vs_status text_grow(parser *p, double **v, size_t *cap_rows, size_t line)
+{
+    const size_t nch = p->nch;
+    if (*cap_rows >= VS_CRG_MAX_CELLS / nch)
+        return vs_error_set(p->err, VS_ERR_FORMAT,
+                            "OpenCRG file '%s' line %zu: more than %u grid cells",
+                            p->name, line, VS_CRG_MAX_CELLS);
+    double *g = realloc(*v, 2 * *cap_rows * nch * sizeof *g);
+    if (!g)
         return vs_error_set(p->err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory", p->name);
-    const char *s;
-    size_t n;
-    size_t k = 0; /* value index within the current row (kernel: overall) */
-    vs_status st = VS_OK;
-    while (next_data_line(p, &pos, &line, &s, &n)) {
-        size_t fields = (n + w - 1) / w;
-        size_t want;
-        if (p->is_long) {
-            want = nch - k < per ? nch - k : per;
-        } else {
-            want = per; /* kernel text: records filled successively */
-        }
-        if (nu_want && rows >= nu_want) {
-            /* kernel text may pad its last record; anything else is extra */
-            if (!p->is_long && k == 0)
-                break;
-            char a[64];
-            snprintf(a, sizeof a, "%zu", nu_want);
-            st = fail_line(p, VS_ERR_FORMAT, line,
-                           "more data rows than the %s given by reference_line_start_u/end_u/"
-                           "increment%s", a, NULL);
-            goto out;
-        }
-        /* numbers are right-aligned in their fields: a short last field was cut
-         * (a '*' placeholder may be left-aligned, its blanks trimmed) */
-        if (n % w != 0 && !memchr(s + (fields - 1) * w, '*', n % w)) {
-            char a[96], b[64];
-            snprintf(a, sizeof a, "%zu characters (field %zu of %zu)", n % w, n / w + 1, fields);
-            snprintf(b, sizeof b, "%zu", w);
-            st = fail_line(p, VS_ERR_FORMAT, line, "data field: the last field has only %s, "
-                           "a field is %s characters wide (a truncated file?)", a, b);
-            goto out;
-        }
-        if (!p->is_long && fields < want && !last_data_line(p, pos)) {
-            char a[96];
-            snprintf(a, sizeof a, "%zu of %zu fields", fields, want);
-            st = fail_line(p, VS_ERR_FORMAT, line, "data record: %s; only the last record may "
-                           "be short%s", a, NULL);
-            goto out;
-        }
-        if (!nu_want && pos >= p->len && p->buf[p->len - 1] != '\n') {
-            /* without reference_line_end_u the row count cannot be checked: a file
-             * whose data stops mid-line was cut, and how much is missing is unknown */
-            st = fail_line(p, VS_ERR_FORMAT, line, "data: the file ends in the middle of a line "
-                           "and gives no reference_line_end_u to count the rows against (a "
-                           "truncated file?)%s%s", "", NULL);
-            goto out;
-        }
-        if (p->is_long ? fields != want : fields > want) {
-            char a[96], b[64];
-            snprintf(a, sizeof a, "%zu fields of %zu characters", want, w);
-            snprintf(b, sizeof b, "%zu (%zu characters)", fields, n);
-            st = fail_line(p, VS_ERR_FORMAT, line, "data row: expected %s, found %s", a, b);
-            goto out;
-        }
-        for (size_t f = 0; f < fields; f++) {
-            if (rows == cap_rows) {
-                if (rows >= VS_CRG_MAX_CELLS / nch) {
-                    st = vs_error_set(p->err, VS_ERR_FORMAT,
-                                      "OpenCRG file '%s' line %zu: more than %u grid cells",
-                                      p->name, line, VS_CRG_MAX_CELLS);
-                    goto out;
-                }
-                double *g = realloc(v, 2 * cap_rows * nch * sizeof *v);
-                if (!g) {
-                    st = vs_error_set(p->err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory",
-                                      p->name);
-                    goto out;
-                }
-                v = g;
-                cap_rows *= 2;
-            }
-            size_t c0 = f * w, fw = c0 + w <= n ? w : n - c0;
-            double x;
-            st = text_field(p, s + c0, fw, line, c0, &x);
-            if (st)
-                goto out;
-            v[rows * nch + k] = x;
-            if (++k == nch) {
-                k = 0;
-                rows++;
-                if (!p->is_long && nu_want && rows == nu_want)
-                    break; /* the rest of this record is padding */
-            }
-        }
-    }
+    *v = g;
+    *cap_rows *= 2;
+    return VS_OK;
+}
+
+/* read_text: the end of the data — k values into an unfinished row (a
+ * kernel file's NaN padding is allowed), and the promised row count. */
+static vs_status text_complete(parser *p, const double *v, size_t rows, size_t k,
+                               size_t nu_want, size_t line)
+{
+    const size_t nch = p->nch;
     if (k != 0 && !p->is_long && !nu_want) {
         /* kernel text without end_u: a partial last row of NaN is padding */
         int pad = 1;
@@ -640,23 +608,76 @@ static vs_status read_text(parser *p, size_t nu_want, double **vals, size_t *nu_
     if (k != 0) {
         char a[64];
         snprintf(a, sizeof a, "%zu of %zu", k, nch);
-        st = fail_line(p, VS_ERR_FORMAT, line, "last data row is incomplete (%s values)", a,
-                       NULL);
-        goto out;
+        return fail_line(p, VS_ERR_FORMAT, line, "last data row is incomplete (%s values)", a,
+                         NULL);
     }
-    if (nu_want && rows < nu_want) {
-        st = vs_error_set(p->err, VS_ERR_FORMAT,
-                          "OpenCRG file '%s' line %zu: truncated data: expected %zu rows "
-                          "(reference_line_start_u/end_u/increment), found %zu",
-                          p->name, line, nu_want, rows);
-        goto out;
+    if (nu_want && rows < nu_want)
+        return vs_error_set(p->err, VS_ERR_FORMAT,
+                            "OpenCRG file '%s' line %zu: truncated data: expected %zu rows "
+                            "(reference_line_start_u/end_u/increment), found %zu",
+                            p->name, line, nu_want, rows);
+    return VS_OK;
+}
+
+static vs_status read_text(parser *p, size_t nu_want, double **vals, size_t *nu_out)
+{
+    const size_t w = p->is_double ? 20 : 10, per = p->is_double ? 4 : 8, nch = p->nch;
+    size_t pos = p->data_off, line = p->data_line - 1;
+    if (nu_want) {
+        vs_status st = text_enough_lines(p, nu_want, per);
+        if (st != VS_OK)
+            return st;
+    }
+    size_t cap_rows = nu_want ? nu_want : 1024, rows = 0;
+    double *v = malloc(cap_rows * nch * sizeof *v);
+    if (!v)
+        return vs_error_set(p->err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory", p->name);
+    const char *s;
+    size_t n;
+    size_t k = 0; /* value index within the current row (kernel: overall) */
+    vs_status st = VS_OK;
+    while (st == VS_OK && next_data_line(p, &pos, &line, &s, &n)) {
+        size_t fields = (n + w - 1) / w;
+        /* kernel text: records filled successively */
+        size_t want = p->is_long ? (nch - k < per ? nch - k : per) : per;
+        if (nu_want && rows >= nu_want) {
+            /* kernel text may pad its last record; anything else is extra */
+            if (!p->is_long && k == 0)
+                break;
+            char a[64];
+            snprintf(a, sizeof a, "%zu", nu_want);
+            st = fail_line(p, VS_ERR_FORMAT, line,
+                           "more data rows than the %s given by reference_line_start_u/end_u/"
+                           "increment%s", a, NULL);
+            break;
+        }
+        st = text_line_shape(p, s, n, line, pos, nu_want, w, fields, want);
+        for (size_t f = 0; f < fields && st == VS_OK; f++) {
+            if (rows == cap_rows && (st = text_grow(p, &v, &cap_rows, line)) != VS_OK)
+                break;
+            size_t c0 = f * w, fw = c0 + w <= n ? w : n - c0;
+            double x;
+            st = text_field(p, s + c0, fw, line, c0, &x);
+            if (st)
+                break;
+            v[rows * nch + k] = x;
+            if (++k == nch) {
+                k = 0;
+                rows++;
+                if (!p->is_long && nu_want && rows == nu_want)
+                    break; /* the rest of this record is padding */
+            }
+        }
+    }
+    if (st == VS_OK)
+        st = text_complete(p, v, rows, k, nu_want, line);
+    if (st != VS_OK) {
+        free(v);
+        return st;
     }
     *vals = v;
     *nu_out = rows;
     return VS_OK;
-out:
-    free(v);
-    return st;
 }
 
 static vs_status read_binary(parser *p, size_t nu_want, double **vals, size_t *nu_out)
@@ -738,7 +759,9 @@ static size_t first_section_line(const parser *p)
     return 0;
 }
 
-static vs_status build(parser *p, vs_crg **out)
+/* build: the blocks a file must have, the default format; the
+ * number of long sections (at least 2). */
+static vs_status check_blocks(parser *p, size_t *nsec_out)
 {
     vs_error *err = p->err;
     if (!p->seen_road)
@@ -765,8 +788,15 @@ static vs_status build(parser *p, vs_crg **out)
         return vs_error_set(err, VS_ERR_FORMAT,
                             "OpenCRG file '%s' line %zu: only one long section; at least 2 are "
                             "needed", p->name, first_section_line(p));
+    *nsec_out = nsec;
+    return VS_OK;
+}
 
-    /* u axis */
+/* build: the u axis (start, increment) and, when the header gives
+ * its end, the number of rows the data must have (0: whatever it has). */
+static vs_status u_axis(parser *p, double *u0_out, double *du_out, size_t *nu_want_out)
+{
+    vs_error *err = p->err;
     double u0 = p->u_start.set ? p->u_start.value : (p->have_u_line & 1) ? p->u_line_start : 0.0;
     double du = p->u_inc.set ? p->u_inc.value : (p->have_u_line & 2) ? p->u_line_inc : 0.01;
     if (!(du > 0.0)) {
@@ -794,114 +824,60 @@ static vs_status build(parser *p, vs_crg **out)
                                 "OpenCRG file '%s': %zu rows x %zu channels is more than %u grid "
                                 "cells", p->name, nu_want, p->nch, VS_CRG_MAX_CELLS);
     }
+    *u0_out = u0;
+    *du_out = du;
+    *nu_want_out = nu_want;
+    return VS_OK;
+}
 
-    /* v axis: sort sections by key */
-    channel *sec = malloc(nsec * sizeof *sec);
-    if (!sec)
-        return vs_error_set(err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory", p->name);
-    for (size_t i = 0, k = 0; i < p->nch; i++)
-        if (p->ch[i].kind == CH_SECTION)
-            sec[k++] = p->ch[i];
-    qsort(sec, nsec, sizeof *sec, cmp_channel);
-    vs_status st = VS_OK;
-    double *vpos = malloc(nsec * sizeof *vpos);
-    if (!vpos) {
-        free(sec);
-        return vs_error_set(err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory", p->name);
-    }
-    if (p->has_index_def) {
-        for (size_t i = 0; i < nsec; i++)
-            if (sec[i].key != (double)(i + 1)) {
-                st = vs_error_set(err, VS_ERR_FORMAT,
-                                  "OpenCRG file '%s' line %zu: long section number %g: numbers "
-                                  "must be 1..%zu, each once", p->name, sec[i].line, sec[i].key,
-                                  nsec);
-                goto fail_v;
-            }
-        double dv = p->v_inc.set ? p->v_inc.value : 0.01;
-        if (!(dv > 0.0)) {
-            st = vs_error_set(err, VS_ERR_FORMAT,
-                              "OpenCRG file '%s' line %zu: key 'long_section_v_increment': %g "
-                              "is not positive", p->name, p->v_inc.line, dv);
-            goto fail_v;
-        }
-        double span = (double)(nsec - 1) * dv;
-        double vr = p->v_right.set  ? p->v_right.value
-                    : p->v_left.set ? p->v_left.value - span
-                                    : -0.5 * span;
-        if (p->v_right.set && p->v_left.set && fabs(vr + span - p->v_left.value) > 1e-3 * dv) {
-            st = vs_error_set(err, VS_ERR_FORMAT,
-                              "OpenCRG file '%s' line %zu: key 'long_section_v_left' = %g "
-                              "disagrees with long_section_v_right + (%zu - 1) * "
-                              "long_section_v_increment = %g",
-                              p->name, p->v_left.line, p->v_left.value, nsec, vr + span);
-            goto fail_v;
-        }
-        for (size_t i = 0; i < nsec; i++)
-            vpos[i] = vr + (double)i * dv;
-    } else {
+/* build: the v positions of the sections sorted by key: evenly
+ * spaced from the header when the sections are numbered (index
+ * definition), else their keys, at least 1e-6 m apart. */
+static vs_status v_positions(parser *p, const channel *sec, size_t nsec, double *vpos)
+{
+    vs_error *err = p->err;
+    if (!p->has_index_def) {
         for (size_t i = 0; i < nsec; i++) {
             vpos[i] = sec[i].key;
-            if (i && vpos[i] - vpos[i - 1] < 1e-6) {
-                st = vs_error_set(err, VS_ERR_FORMAT,
-                                  "OpenCRG file '%s' line %zu: long section at v = %g is closer "
-                                  "than 1e-6 m to the one at v = %g",
-                                  p->name, sec[i].line, vpos[i], vpos[i - 1]);
-                goto fail_v;
-            }
+            if (i && vpos[i] - vpos[i - 1] < 1e-6)
+                return vs_error_set(err, VS_ERR_FORMAT,
+                                    "OpenCRG file '%s' line %zu: long section at v = %g is closer "
+                                    "than 1e-6 m to the one at v = %g",
+                                    p->name, sec[i].line, vpos[i], vpos[i - 1]);
         }
+        return VS_OK;
     }
+    for (size_t i = 0; i < nsec; i++)
+        if (sec[i].key != (double)(i + 1))
+            return vs_error_set(err, VS_ERR_FORMAT,
+                                "OpenCRG file '%s' line %zu: long section number %g: numbers "
+                                "must be 1..%zu, each once", p->name, sec[i].line, sec[i].key,
+                                nsec);
+    double dv = p->v_inc.set ? p->v_inc.value : 0.01;
+    if (!(dv > 0.0))
+        return vs_error_set(err, VS_ERR_FORMAT,
+                            "OpenCRG file '%s' line %zu: key 'long_section_v_increment': %g "
+                            "is not positive", p->name, p->v_inc.line, dv);
+    double span = (double)(nsec - 1) * dv;
+    double vr = p->v_right.set  ? p->v_right.value
+                : p->v_left.set ? p->v_left.value - span
+                                : -0.5 * span;
+    if (p->v_right.set && p->v_left.set && fabs(vr + span - p->v_left.value) > 1e-3 * dv)
+        return vs_error_set(err, VS_ERR_FORMAT,
+                            "OpenCRG file '%s' line %zu: key 'long_section_v_left' = %g "
+                            "disagrees with long_section_v_right + (%zu - 1) * "
+                            "long_section_v_increment = %g",
+                            p->name, p->v_left.line, p->v_left.value, nsec, vr + span);
+    for (size_t i = 0; i < nsec; i++)
+        vpos[i] = vr + (double)i * dv;
+    return VS_OK;
+}
 
-    /* data */
-    double *vals = NULL;
-    size_t nu = 0;
-    st = p->is_text ? read_text(p, nu_want, &vals, &nu) : read_binary(p, nu_want, &vals, &nu);
-    if (st)
-        goto fail_v;
-    if (nu < 2) {
-        st = vs_error_set(err, VS_ERR_FORMAT,
-                          "OpenCRG file '%s' line %zu: %zu data rows; at least 2 are needed",
-                          p->name, p->data_line, nu);
-        goto fail_vals;
-    }
-
-    vs_crg *g = calloc(1, sizeof *g);
-    if (!g) {
-        st = vs_error_set(err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory", p->name);
-        goto fail_vals;
-    }
-    g->nu = nu;
-    g->nv = nsec;
-    g->u_start = u0;
-    g->u_inc = du;
-    g->v = vpos;
-    vpos = NULL;
-    g->z = malloc(nu * nsec * sizeof *g->z);
-    g->refz = malloc(nu * sizeof *g->refz);
-    int slope_col = -1, bank_col = -1;
-    for (size_t i = 0; i < p->nch; i++) {
-        if (p->ch[i].kind == CH_SLOPE)
-            slope_col = (int)i;
-        if (p->ch[i].kind == CH_BANK)
-            bank_col = (int)i;
-    }
-    int has_bank = bank_col >= 0 || (p->b_start.set && p->b_start.value != 0.0);
-    if (has_bank)
-        g->bank = malloc(nu * sizeof *g->bank);
-    if (!g->z || !g->refz || (has_bank && !g->bank)) {
-        st = vs_error_set(err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory for %zu x %zu",
-                          p->name, nu, nsec);
-        goto fail_grid;
-    }
-    const size_t nch = p->nch;
-    for (size_t iv = 0; iv < nsec; iv++) {
-        size_t col = sec[iv].column;
-        double *z = g->z + iv * nu;
-        for (size_t iu = 0; iu < nu; iu++)
-            z[iu] = vals[iu * nch + col];
-    }
-
-    /* NaN filling (crgLoaderHandleNaNs, mode keep last, offset 0) */
+/* build: NaN heights filled (crgLoaderHandleNaNs, mode keep last,
+ * offset 0); a cross section with no valid height at all is an error. */
+static vs_status fill_nans(parser *p, vs_crg *g)
+{
+    const size_t nu = g->nu, nsec = g->nv;
     for (size_t iu = 0; iu < nu; iu++) {
         size_t first = nsec;
         for (size_t iv = 0; iv < nsec; iv++)
@@ -909,13 +885,11 @@ static vs_status build(parser *p, vs_crg **out)
                 first = iv;
                 break;
             }
-        if (first == nsec) {
-            st = vs_error_set(err, VS_ERR_FORMAT,
-                              "OpenCRG file '%s': cross section %zu (u = %.6g m) has no valid "
-                              "height (all %zu long sections NaN)",
-                              p->name, iu + 1, u0 + (double)iu * du, nsec);
-            goto fail_grid;
-        }
+        if (first == nsec)
+            return vs_error_set(p->err, VS_ERR_FORMAT,
+                                "OpenCRG file '%s': cross section %zu (u = %.6g m) has no valid "
+                                "height (all %zu long sections NaN)",
+                                p->name, iu + 1, g->u_start + (double)iu * g->u_inc, nsec);
         for (size_t iv = 0; iv < nsec; iv++) {
             double *c = &g->z[iv * nu + iu];
             if (isnan(*c)) {
@@ -924,74 +898,177 @@ static vs_status build(parser *p, vs_crg **out)
             }
         }
     }
+    return VS_OK;
+}
 
-    /* banking */
-    if (has_bank) {
-        for (size_t iu = 0; iu < nu; iu++) {
-            double b = bank_col >= 0 ? vals[iu * nch + (size_t)bank_col] : p->b_start.value;
-            if (isnan(b)) {
-                st = vs_error_set(err, VS_ERR_FORMAT,
-                                  "OpenCRG file '%s': channel 'reference line banking' is NaN "
-                                  "at row %zu (u = %.6g m)", p->name, iu + 1, u0 + (double)iu * du);
-                goto fail_grid;
-            }
-            g->bank[iu] = b;
-        }
+/* build: the banking per row, from its channel or the header's
+ * constant (g->bank allocated when either is there). */
+static vs_status banking(parser *p, vs_crg *g, const double *vals, int bank_col)
+{
+    for (size_t iu = 0; iu < g->nu; iu++) {
+        double b = bank_col >= 0 ? vals[iu * p->nch + (size_t)bank_col] : p->b_start.value;
+        if (isnan(b))
+            return vs_error_set(p->err, VS_ERR_FORMAT,
+                                "OpenCRG file '%s': channel 'reference line banking' is NaN "
+                                "at row %zu (u = %.6g m)", p->name, iu + 1,
+                                g->u_start + (double)iu * g->u_inc);
+        g->bank[iu] = b;
     }
+    return VS_OK;
+}
 
-    /* reference line elevation (calcRefLineZ) */
+/* build: the reference line's elevation (calcRefLineZ), integrated
+ * from its slope channel or constant slope, pinned to the end elevation
+ * when the header gives one. */
+static vs_status reference_line(parser *p, vs_crg *g, const double *vals, int slope_col)
+{
+    const size_t nu = g->nu;
+    const double du = g->u_inc;
     double z0 = p->z_start.set ? p->z_start.value : 0.0;
     double s0 = p->s_start.set ? p->s_start.value : 0.0;
+    double *rz = g->refz;
     if (slope_col < 0 && s0 == 0.0) {
         for (size_t iu = 0; iu < nu; iu++)
-            g->refz[iu] = z0;
-    } else {
-        double *slope = malloc(nu * sizeof *slope);
-        if (!slope) {
-            st = vs_error_set(err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory", p->name);
-            goto fail_grid;
-        }
-        for (size_t iu = 0; iu < nu; iu++) {
-            slope[iu] = slope_col >= 0 ? vals[iu * nch + (size_t)slope_col] : s0;
-            if (iu > 0 && isnan(slope[iu])) { /* the first value is never used */
-                free(slope);
-                st = vs_error_set(err, VS_ERR_FORMAT,
-                                  "OpenCRG file '%s': channel 'reference line slope' is NaN at "
-                                  "row %zu (u = %.6g m)", p->name, iu + 1, u0 + (double)iu * du);
-                goto fail_grid;
-            }
-        }
-        double *rz = g->refz;
-        if (p->z_end.set) {
-            rz[nu - 1] = p->z_end.value;
-            for (size_t i = nu - 1; i > 0; i--)
-                rz[i - 1] = rz[i] - slope[i] * du;
-            rz[0] = z0;
-            for (size_t i = 0; i + 2 < nu; i++) {
-                double frac = (double)i / (double)(nu - 1);
-                rz[i + 1] = (1.0 - frac) * (rz[i] + slope[i + 1] * du) + frac * rz[i + 1];
-            }
-        } else {
-            rz[0] = z0;
-            for (size_t i = 0; i + 1 < nu; i++)
-                rz[i + 1] = rz[i] + slope[i + 1] * du;
-        }
-        free(slope);
+            rz[iu] = z0;
+        return VS_OK;
     }
+    double *slope = malloc(nu * sizeof *slope);
+    if (!slope)
+        return vs_error_set(p->err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory", p->name);
+    for (size_t iu = 0; iu < nu; iu++) {
+        slope[iu] = slope_col >= 0 ? vals[iu * p->nch + (size_t)slope_col] : s0;
+        if (iu > 0 && isnan(slope[iu])) { /* the first value is never used */
+            free(slope);
+            return vs_error_set(p->err, VS_ERR_FORMAT,
+                                "OpenCRG file '%s': channel 'reference line slope' is NaN at "
+                                "row %zu (u = %.6g m)", p->name, iu + 1,
+                                g->u_start + (double)iu * du);
+        }
+    }
+    if (p->z_end.set) {
+        rz[nu - 1] = p->z_end.value;
+        for (size_t i = nu - 1; i > 0; i--)
+            rz[i - 1] = rz[i] - slope[i] * du;
+        rz[0] = z0;
+        for (size_t i = 0; i + 2 < nu; i++) {
+            double frac = (double)i / (double)(nu - 1);
+            rz[i + 1] = (1.0 - frac) * (rz[i] + slope[i + 1] * du) + frac * rz[i + 1];
+        }
+    } else {
+        rz[0] = z0;
+        for (size_t i = 0; i + 1 < nu; i++)
+            rz[i + 1] = rz[i] + slope[i + 1] * du;
+    }
+    free(slope);
+    return VS_OK;
+}
 
-    free(vals);
-    free(sec);
+/* build: the grid itself — the section columns of the data rows
+ * copied into g->z section by section; refz and bank allocated for
+ * banking() and reference_line(). Takes vpos. */
+static vs_status grid_new(parser *p, const channel *sec, size_t nsec, const double *vals,
+                          size_t nu, double u0, double du, double *vpos, int has_bank,
+                          vs_crg **out)
+{
+    vs_crg *g = calloc(1, sizeof *g);
+    if (!g) {
+        free(vpos);
+        return vs_error_set(p->err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory", p->name);
+    }
+    g->nu = nu;
+    g->nv = nsec;
+    g->u_start = u0;
+    g->u_inc = du;
+    g->v = vpos;
+    g->z = malloc(nu * nsec * sizeof *g->z);
+    g->refz = malloc(nu * sizeof *g->refz);
+    if (has_bank)
+        g->bank = malloc(nu * sizeof *g->bank);
+    if (!g->z || !g->refz || (has_bank && !g->bank)) {
+        vs_crg_free(g);
+        return vs_error_set(p->err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory for %zu x %zu",
+                            p->name, nu, nsec);
+    }
+    for (size_t iv = 0; iv < nsec; iv++) {
+        size_t col = sec[iv].column;
+        double *z = g->z + iv * nu;
+        for (size_t iu = 0; iu < nu; iu++)
+            z[iu] = vals[iu * p->nch + col];
+    }
     *out = g;
     return VS_OK;
+}
 
-fail_grid:
-    vs_crg_free(g);
-fail_vals:
+/* The grid from a parsed header and its data: the phases above in order. */
+static vs_status build(parser *p, vs_crg **out)
+{
+    vs_error *err = p->err;
+    size_t nsec = 0, nu_want = 0;
+    double u0 = 0, du = 0;
+    vs_status st = check_blocks(p, &nsec);
+    if (st == VS_OK)
+        st = u_axis(p, &u0, &du, &nu_want);
+    if (st != VS_OK)
+        return st;
+
+    /* the v axis: sections sorted by key */
+    channel *sec = malloc(nsec * sizeof *sec);
+    double *vpos = malloc(nsec * sizeof *vpos);
+    if (!sec || !vpos) {
+        free(sec);
+        free(vpos);
+        return vs_error_set(err, VS_ERR_MEMORY, "OpenCRG file '%s': out of memory", p->name);
+    }
+    for (size_t i = 0, k = 0; i < p->nch; i++)
+        if (p->ch[i].kind == CH_SECTION)
+            sec[k++] = p->ch[i];
+    qsort(sec, nsec, sizeof *sec, cmp_channel);
+    st = v_positions(p, sec, nsec, vpos);
+    if (st != VS_OK) {
+        free(vpos);
+        free(sec);
+        return st;
+    }
+
+    /* the data rows */
+    double *vals = NULL;
+    size_t nu = 0;
+    st = p->is_text ? read_text(p, nu_want, &vals, &nu) : read_binary(p, nu_want, &vals, &nu);
+    if (st == VS_OK && nu < 2)
+        st = vs_error_set(err, VS_ERR_FORMAT,
+                          "OpenCRG file '%s' line %zu: %zu data rows; at least 2 are needed",
+                          p->name, p->data_line, nu);
+    if (st != VS_OK) {
+        free(vals);
+        free(vpos);
+        free(sec);
+        return st;
+    }
+
+    int slope_col = -1, bank_col = -1;
+    for (size_t i = 0; i < p->nch; i++) {
+        if (p->ch[i].kind == CH_SLOPE)
+            slope_col = (int)i;
+        if (p->ch[i].kind == CH_BANK)
+            bank_col = (int)i;
+    }
+    int has_bank = bank_col >= 0 || (p->b_start.set && p->b_start.value != 0.0);
+    vs_crg *g = NULL;
+    st = grid_new(p, sec, nsec, vals, nu, u0, du, vpos, has_bank, &g); /* takes vpos */
+    if (st == VS_OK)
+        st = fill_nans(p, g);
+    if (st == VS_OK && has_bank)
+        st = banking(p, g, vals, bank_col);
+    if (st == VS_OK)
+        st = reference_line(p, g, vals, slope_col);
     free(vals);
-fail_v:
-    free(vpos);
     free(sec);
-    return st;
+    if (st != VS_OK) {
+        vs_crg_free(g);
+        return st;
+    }
+    *out = g;
+    return VS_OK;
 }
 
 /* -------------------------------------------------------------- public */
