@@ -353,104 +353,120 @@ static void geometry_from_sums(const sector *c, vs_tyre_geometry *g)
     g->grad_eq[1] = g->grad_area[1] / chord;
 }
 
-void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, double r,
-                             int n_spokes, double wx, double wy, vs_tyre_geometry *g)
-{
-    double h0, slope0;
-    memset(g, 0, sizeof *g);
-    g->off_profile = road_at(route, cursor, wx, &h0, &slope0);
-    g->road_height = h0;
-    g->road_slope = slope0;
-    sector c = {route, cursor, r, wx, wy, h0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, INFINITY, 0, 0};
+/* The road's samples under the tyre, and what else one pass over its knots
+ * tells (sample_road). */
+typedef struct {
+    double *px, *pf; /* sample abscissas and clearances, in order of x      */
+    int n;
+    double hmax;     /* an upper bound of the road under the tyre           */
+    double knot_x, knot_d2; /* the knot nearest the centre inside the circle */
+} road_samples;
 
-    /* One pass over the knots under the tyre: an upper bound of the road
-     * there (knots plus the cubic's rise above its chord, max|y''|·h²/8),
-     * the nearest knot inside the circle, and the road's own sample points:
-     * every knot under the circle and the interior extrema of every cubic
-     * piece that can reach the circle. With those among the samples the
-     * clearance between two neighbouring samples changes sign at most once
-     * in all but contrived cases, so a contact arc, or a gap between two
-     * arcs (the ground and a step's corner), is found as soon as it opens,
-     * and the arcs change continuously as the tyre rolls. */
-    double hmax = route ? -INFINITY : 0.0, knot_x = NAN, knot_d2 = INFINITY;
-    static _Thread_local double px[MAX_POINTS], pf[MAX_POINTS];
-    int n_points = 0;
-    if (route) {
-        const size_t n = route->n;
-        if (wx - r < route->x[0])
-            hmax = route->y[0];
-        if (wx + r > route->x[n - 1] && route->y[n - 1] > hmax)
-            hmax = route->y[n - 1];
-        size_t i0 = vs_route_index(route, cursor, wx - r);
-        for (size_t i = i0; i < n && route->x[i] <= wx + r; i++)
-            if (route->top[i] > hmax)
-                hmax = route->top[i];
-        if (i0 > 0 && route->top[i0 - 1] > hmax && route->x[i0] > wx - r)
-            hmax = route->top[i0 - 1];
-        for (size_t i = i0; i < n && route->x[i] < wx + r && n_points < MAX_POINTS - 2; i++) {
-            double kx = route->x[i] - wx, ky = route->y[i] - wy, d2 = kx * kx + ky * ky;
-            if (kx > -r) {
-                px[n_points] = route->x[i];
-                pf[n_points++] = -sqrt((r - kx) * (r + kx)) - ky;
-                if (ky < 0 && d2 < r * r && d2 < knot_d2) {
-                    knot_d2 = d2;
-                    knot_x = route->x[i];
-                }
-            }
-            if (i + 1 >= n)
-                break;
-            /* the piece's extrema, where it may reach the circle: the
-             * circle's lowest point over the piece below the piece's bound */
-            double xl = route->x[i], xr = route->x[i + 1];
-            double near = wx < xl ? xl : (wx > xr ? xr : wx), un = near - wx;
-            if (fabs(un) >= r || wy - sqrt((r - un) * (r + un)) >= route->top[i])
-                continue;
-            double h = xr - xl, y0 = route->y[i], y1 = route->y[i + 1];
-            double m0 = route->m[i], m1 = route->m[i + 1];
-            /* S'(b) = A b² + B b + C on b = (x − xl)/h */
-            double qa = 0.5 * h * (m1 - m0), qb = h * m0, qc = (y1 - y0) / h - h * (m1 + 2 * m0) / 6;
-            double roots[2];
-            int nr = 0;
-            if (fabs(qa) > 1e-300) {
-                double disc = qb * qb - 4 * qa * qc;
-                if (disc > 0) {
-                    double sq = sqrt(disc), q = -0.5 * (qb + (qb >= 0 ? sq : -sq));
-                    roots[nr++] = q / qa;
-                    if (q != 0)
-                        roots[nr++] = qc / q;
-                    if (nr == 2 && roots[0] > roots[1]) {
-                        double t = roots[0];
-                        roots[0] = roots[1];
-                        roots[1] = t;
-                    }
-                }
-            } else if (fabs(qb) > 1e-300) {
-                roots[nr++] = -qc / qb;
-            }
-            for (int k = 0; k < nr; k++) {
-                double bb = roots[k], aa = 1 - bb, x = xl + bb * h, u = x - wx;
-                if (!(bb > 0 && bb < 1) || fabs(u) >= r)
-                    continue;
-                double y = aa * y0 + bb * y1 + ((aa * aa * aa - aa) * m0 + (bb * bb * bb - bb) * m1) * h * h / 6;
-                px[n_points] = x;
-                pf[n_points++] = wy - sqrt((r - u) * (r + u)) - y;
+/* The interior extrema of cubic piece i (between knots i and i + 1) that
+ * can reach the circle, appended to the samples. */
+static void piece_extrema(const sector *c, size_t i, road_samples *rs)
+{
+    const vs_route *route = c->route;
+    const double r = c->r, wx = c->wx, wy = c->wy;
+    /* where it may reach the circle: the circle's lowest point over the
+     * piece below the piece's bound */
+    double xl = route->x[i], xr = route->x[i + 1];
+    double near = wx < xl ? xl : (wx > xr ? xr : wx), un = near - wx;
+    if (fabs(un) >= r || wy - sqrt((r - un) * (r + un)) >= route->top[i])
+        return;
+    double h = xr - xl, y0 = route->y[i], y1 = route->y[i + 1];
+    double m0 = route->m[i], m1 = route->m[i + 1];
+    /* S'(b) = A b² + B b + C on b = (x − xl)/h */
+    double qa = 0.5 * h * (m1 - m0), qb = h * m0, qc = (y1 - y0) / h - h * (m1 + 2 * m0) / 6;
+    double roots[2];
+    int nr = 0;
+    if (fabs(qa) > 1e-300) {
+        double disc = qb * qb - 4 * qa * qc;
+        if (disc > 0) {
+            double sq = sqrt(disc), q = -0.5 * (qb + (qb >= 0 ? sq : -sq));
+            roots[nr++] = q / qa;
+            if (q != 0)
+                roots[nr++] = qc / q;
+            if (nr == 2 && roots[0] > roots[1]) {
+                double t = roots[0];
+                roots[0] = roots[1];
+                roots[1] = t;
             }
         }
+    } else if (fabs(qb) > 1e-300) {
+        roots[nr++] = -qc / qb;
     }
-    if (wy - r >= hmax) /* nothing under the tyre reaches its circle */
-        return;
+    for (int k = 0; k < nr; k++) {
+        double bb = roots[k], aa = 1 - bb, x = xl + bb * h, u = x - wx;
+        if (!(bb > 0 && bb < 1) || fabs(u) >= r)
+            continue;
+        double y = aa * y0 + bb * y1 + ((aa * aa * aa - aa) * m0 + (bb * bb * bb - bb) * m1) * h * h / 6;
+        rs->px[rs->n] = x;
+        rs->pf[rs->n++] = wy - sqrt((r - u) * (r + u)) - y;
+    }
+}
 
-    /* Sample directions: the spokes (one straight down, 2π/N apart) and the
-     * directions midway, α_j = −π + j·step, j = 1..n; j = 0 and n+1 are the
-     * horizontals, taken as clear. A circle point above every road height
-     * needs no road look-up. Their sines and cosines by rotation. */
+/* One pass over the knots under the tyre: an upper bound of the road
+ * there (knots plus the cubic's rise above its chord, max|y''|·h²/8),
+ * the nearest knot inside the circle, and the road's own sample points:
+ * every knot under the circle and the interior extrema of every cubic
+ * piece that can reach the circle. With those among the samples the
+ * clearance between two neighbouring samples changes sign at most once
+ * in all but contrived cases, so a contact arc, or a gap between two
+ * arcs (the ground and a step's corner), is found as soon as it opens,
+ * and the arcs change continuously as the tyre rolls. */
+static void sample_road(const sector *c, road_samples *rs)
+{
+    const vs_route *route = c->route;
+    const double r = c->r, wx = c->wx, wy = c->wy;
+    rs->n = 0;
+    rs->hmax = route ? -INFINITY : 0.0;
+    rs->knot_x = NAN;
+    rs->knot_d2 = INFINITY;
+    if (!route)
+        return;
+    const size_t n = route->n;
+    if (wx - r < route->x[0])
+        rs->hmax = route->y[0];
+    if (wx + r > route->x[n - 1] && route->y[n - 1] > rs->hmax)
+        rs->hmax = route->y[n - 1];
+    size_t i0 = vs_route_index(route, c->cursor, wx - r);
+    for (size_t i = i0; i < n && route->x[i] <= wx + r; i++)
+        if (route->top[i] > rs->hmax)
+            rs->hmax = route->top[i];
+    if (i0 > 0 && route->top[i0 - 1] > rs->hmax && route->x[i0] > wx - r)
+        rs->hmax = route->top[i0 - 1];
+    for (size_t i = i0; i < n && route->x[i] < wx + r && rs->n < MAX_POINTS - 2; i++) {
+        double kx = route->x[i] - wx, ky = route->y[i] - wy, d2 = kx * kx + ky * ky;
+        if (kx > -r) {
+            rs->px[rs->n] = route->x[i];
+            rs->pf[rs->n++] = -sqrt((r - kx) * (r + kx)) - ky;
+            if (ky < 0 && d2 < r * r && d2 < rs->knot_d2) {
+                rs->knot_d2 = d2;
+                rs->knot_x = route->x[i];
+            }
+        }
+        if (i + 1 >= n)
+            break;
+        piece_extrema(c, i, rs);
+    }
+}
+
+/* Sample directions: the spokes (one straight down, 2π/N apart) and the
+ * directions midway, α_j = −π + j·step, j = 1..n; j = 0 and n+1 are the
+ * horizontals, taken as clear. A circle point above every road height
+ * needs no road look-up. Their sines and cosines by rotation. Fills
+ * xs, fs (abscissa, clearance) and returns the count, n + 2. */
+static int sample_circle(const sector *c, int n_spokes, double hmax, double *xs, double *fs)
+{
+    const double r = c->r, wx = c->wx, wy = c->wy;
     if (n_spokes < 8)
         n_spokes = 8;
     int n_samples = n_spokes - 1; /* directions strictly inside the lower half */
     if (n_samples > MAX_SAMPLES - 2)
         n_samples = MAX_SAMPLES - 2;
     const double step = PI / (n_samples + 1), cstep = cos(step), sstep = sin(step);
-    double xs[MAX_SAMPLES], fs[MAX_SAMPLES], cs[MAX_SAMPLES], ss[MAX_SAMPLES];
+    double cs[MAX_SAMPLES], ss[MAX_SAMPLES];
     cs[0] = -1;
     ss[0] = 0;
     for (int j = 1; j <= n_samples + 1; j++) {
@@ -464,14 +480,71 @@ void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, dou
         double y = wy + r * ss[j];
         /* above every road height the clearance is at least y − hmax: a
          * bound that still orders the samples for the hidden-arc search */
-        fs[j] = (j == 0 || j == n_samples + 1) ? 1.0 : (y >= hmax ? y - hmax : y - road_height(&c, xs[j]));
+        fs[j] = (j == 0 || j == n_samples + 1) ? 1.0 : (y >= hmax ? y - hmax : y - road_height(c, xs[j]));
     }
+    return n_samples + 2;
+}
+
+/* Contact arcs: runs of negative clearance among the merged samples
+ * (mx, mf: m of them, in order of x), with exact edges; an arc can also
+ * hide between two positive samples (a positive local minimum, refined).
+ * Each is integrated exactly (integrate_arc, arc_closed_form), so the sums
+ * change continuously as the tyre rolls. */
+static void contact_arcs(sector *c, const double *mx, const double *mf, int m)
+{
+    const double r = c->r, wx = c->wx, wy = c->wy;
+    for (int q = 1; q < m - 1; q++) {
+        double xa, xb;
+        if (mf[q] < 0 && mf[q - 1] >= 0) {
+            int k = q;
+            while (mf[k + 1] < 0)
+                k++;
+            xa = edge(c, mx[q - 1], mf[q - 1], mx[q], mf[q]);
+            xb = edge(c, mx[k], mf[k], mx[k + 1], mf[k + 1]);
+        } else if (mf[q] >= 0 && mf[q] < mf[q - 1] && mf[q] <= mf[q + 1] && mf[q] < 1.0) {
+            /* (<= on one side: two samples either side of the bottom tie) */
+            /* a hidden arc needs the road between the neighbours to rise
+             * above the circle's lowest point there (the circle is convex) */
+            double xn = fmin(fmax(wx, mx[q - 1]), mx[q + 1]), un = xn - wx;
+            double low = wy - sqrt(fmax(0.0, (r - un) * (r + un)));
+            if (c->route && low >= vs_route_max_height(c->route, c->cursor, mx[q - 1], mx[q + 1]))
+                continue;
+            double xm, fm = min_clearance(c, mx[q - 1], mx[q + 1], &xm);
+            if (fm >= 0)
+                continue;
+            xa = edge(c, mx[q - 1], mf[q - 1], xm, fm);
+            xb = edge(c, xm, fm, mx[q + 1], mf[q + 1]);
+        } else {
+            continue;
+        }
+        arc_closed_form(c, xa - wx, xb - wx);
+        integrate_arc(c, xa, xb);
+    }
+}
+
+void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, double r,
+                             int n_spokes, double wx, double wy, vs_tyre_geometry *g)
+{
+    double h0, slope0;
+    memset(g, 0, sizeof *g);
+    g->off_profile = road_at(route, cursor, wx, &h0, &slope0);
+    g->road_height = h0;
+    g->road_slope = slope0;
+    sector c = {route, cursor, r, wx, wy, h0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, INFINITY, 0, 0};
+
+    static _Thread_local double px[MAX_POINTS], pf[MAX_POINTS];
+    road_samples rs = {px, pf, 0, 0, NAN, INFINITY};
+    sample_road(&c, &rs);
+    if (wy - r >= rs.hmax) /* nothing under the tyre reaches its circle */
+        return;
+    double xs[MAX_SAMPLES], fs[MAX_SAMPLES];
+    const int n_circle = sample_circle(&c, n_spokes, rs.hmax, xs, fs);
 
     /* the spoke and road samples merged in order of abscissa */
     static _Thread_local double mx[MAX_POINTS + MAX_SAMPLES], mf[MAX_POINTS + MAX_SAMPLES];
     int m = 0;
-    for (int j = 0, k = 0; j <= n_samples + 1 || k < n_points;) {
-        if (k >= n_points || (j <= n_samples + 1 && xs[j] <= px[k])) {
+    for (int j = 0, k = 0; j < n_circle || k < rs.n;) {
+        if (k >= rs.n || (j < n_circle && xs[j] <= px[k])) {
             mx[m] = xs[j];
             mf[m++] = fs[j++];
         } else {
@@ -479,38 +552,7 @@ void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, dou
             mf[m++] = pf[k++];
         }
     }
-
-    /* Contact arcs: runs of negative clearance, with exact edges; an arc can
-     * also hide between two positive samples (a positive local minimum,
-     * refined). Each is integrated exactly (integrate_arc, arc_closed_form),
-     * so the sums change continuously as the tyre rolls. */
-    for (int q = 1; q < m - 1; q++) {
-        double xa, xb;
-        if (mf[q] < 0 && mf[q - 1] >= 0) {
-            int k = q;
-            while (mf[k + 1] < 0)
-                k++;
-            xa = edge(&c, mx[q - 1], mf[q - 1], mx[q], mf[q]);
-            xb = edge(&c, mx[k], mf[k], mx[k + 1], mf[k + 1]);
-        } else if (mf[q] >= 0 && mf[q] < mf[q - 1] && mf[q] <= mf[q + 1] && mf[q] < 1.0) {
-            /* (<= on one side: two samples either side of the bottom tie) */
-            /* a hidden arc needs the road between the neighbours to rise
-             * above the circle's lowest point there (the circle is convex) */
-            double xn = fmin(fmax(wx, mx[q - 1]), mx[q + 1]), un = xn - wx;
-            double low = wy - sqrt(fmax(0.0, (r - un) * (r + un)));
-            if (route && low >= vs_route_max_height(route, cursor, mx[q - 1], mx[q + 1]))
-                continue;
-            double xm, fm = min_clearance(&c, mx[q - 1], mx[q + 1], &xm);
-            if (fm >= 0)
-                continue;
-            xa = edge(&c, mx[q - 1], mf[q - 1], xm, fm);
-            xb = edge(&c, xm, fm, mx[q + 1], mf[q + 1]);
-        } else {
-            continue;
-        }
-        arc_closed_form(&c, xa - wx, xb - wx);
-        integrate_arc(&c, xa, xb);
-    }
+    contact_arcs(&c, mx, mf, m);
 
     geometry_from_sums(&c, g);
     if (!g->contact)
@@ -519,8 +561,8 @@ void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, dou
      * (the nearest of the quadrature's and the knots' points, each polished
      * by Newton); it moves towards the centre as n̂ (the unit vector to it) */
     polish(&c, c.near_x);
-    if (knot_d2 < r * r)
-        polish(&c, knot_x);
+    if (rs.knot_d2 < r * r)
+        polish(&c, rs.knot_x);
     double dist = sqrt(c.near_dist2);
     if (dist < r && dist > 0) {
         g->depth_max = r - dist;
