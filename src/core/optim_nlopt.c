@@ -146,17 +146,19 @@ static nlopt_opt make_opt(nlopt_algorithm alg, const vs_optim_problem *p,
     return opt;
 }
 
-vs_status vs_optim_nlopt(const char *method, const vs_optim_problem *p, const double *x0,
-                         const vs_optim_options *o, vs_optim_result *res, vs_error *err)
+/* The NLopt algorithm behind a method name (and whether the equalities
+ * need the augmented Lagrangian around it); bobyqa refuses constraints. */
+static vs_status pick_algorithm(const char *method, const vs_optim_problem *p,
+                                nlopt_algorithm *alg_out, int *needs_auglag, vs_error *err)
 {
     nlopt_algorithm alg;
-    int needs_auglag = 0;
+    *needs_auglag = 0;
     if (strcmp(method, "nlopt.slsqp") == 0)
         alg = NLOPT_LD_SLSQP;
     else if (strcmp(method, "nlopt.ccsaq") == 0)
-        alg = NLOPT_LD_CCSAQ, needs_auglag = p->r > 0;
+        alg = NLOPT_LD_CCSAQ, *needs_auglag = p->r > 0;
     else if (strcmp(method, "nlopt.mma") == 0)
-        alg = NLOPT_LD_MMA, needs_auglag = p->r > 0;
+        alg = NLOPT_LD_MMA, *needs_auglag = p->r > 0;
     else if (strcmp(method, "nlopt.cobyla") == 0)
         alg = NLOPT_LN_COBYLA;
     else if (strcmp(method, "nlopt.bobyqa") == 0) {
@@ -170,6 +172,53 @@ vs_status vs_optim_nlopt(const char *method, const vs_optim_problem *p, const do
     } else
         return vs_error_set(err, VS_ERR_INPUT, "method = \"%s\": expected one of %s", method,
                             vs_optim_method_list());
+    *alg_out = alg;
+    return VS_OK;
+}
+
+/* After nlopt_optimize returned r: the answer (the evaluation layer's),
+ * why it ended, and the one phase's record. */
+static vs_status report(nl_ctx *c, nlopt_result r, vs_error *err)
+{
+    vs_optim_result *res = c->res;
+    if (c->st != VS_OK) {
+        *err = c->err;
+        return c->st;
+    }
+    if (!c->ev.have_best && !c->ev.have_least)
+        return vs_error_set(err, VS_ERR_NOCONVERGE, "%s: %s before any evaluation", c->method,
+                            c->limit ? c->err.message : nlopt_result_to_string(r));
+    res->stopped = c->user_stop;
+    char how[VS_ERROR_MSG_MAX];
+    if (c->limit)
+        snprintf(how, sizeof how, "%.150s", c->err.message);
+    else if (c->user_stop)
+        snprintf(how, sizeof how, "stopped by the progress callback");
+    else
+        snprintf(how, sizeof how, "NLopt: %s", nlopt_result_to_string(r));
+    vs_optim_result_finish(res, &c->ev, NULL,
+                           r > 0 && r != NLOPT_MAXEVAL_REACHED && r != NLOPT_MAXTIME_REACHED &&
+                               !c->limit && !c->user_stop,
+                           how);
+    res->n_phases = 1;
+    vs_optim_phase *ph = &res->phases[0];
+    memset(ph, 0, sizeof *ph);
+    ph->steps = c->step;
+    ph->evaluations = c->ev.evaluations;
+    ph->F = ph->f = res->f;
+    ph->max_violation = res->max_violation;
+    snprintf(ph->stop, sizeof ph->stop, "%s", nlopt_result_to_string(r));
+    return VS_OK;
+}
+
+vs_status vs_optim_nlopt(const char *method, const vs_optim_problem *p, const double *x0,
+                         const vs_optim_options *o, vs_optim_result *res, vs_error *err)
+{
+    nlopt_algorithm alg = NLOPT_LD_SLSQP;
+    int needs_auglag = 0;
+    vs_status st = pick_algorithm(method, p, &alg, &needs_auglag, err);
+    if (st != VS_OK)
+        return st;
 
     nl_ctx c;
     memset(&c, 0, sizeof c);
@@ -178,7 +227,7 @@ vs_status vs_optim_nlopt(const char *method, const vs_optim_problem *p, const do
     c.res = res;
     c.method = method;
     c.st = VS_OK;
-    vs_status st = vs_optim_eval_init(&c.ev, p, o, err);
+    st = vs_optim_eval_init(&c.ev, p, o, err);
     if (st != VS_OK)
         return st;
     const int n = p->n;
@@ -225,36 +274,7 @@ vs_status vs_optim_nlopt(const char *method, const vs_optim_problem *p, const do
 
     double fmin = 0;
     nlopt_result r = nlopt_optimize(c.opt, x, &fmin);
-    if (c.st != VS_OK) {
-        *err = c.err;
-        st = c.st;
-        goto out;
-    }
-    if (!c.ev.have_best && !c.ev.have_least) {
-        st = vs_error_set(err, VS_ERR_NOCONVERGE, "%s: %s before any evaluation", method,
-                          c.limit ? c.err.message : nlopt_result_to_string(r));
-        goto out;
-    }
-    res->stopped = c.user_stop;
-    char how[VS_ERROR_MSG_MAX];
-    if (c.limit)
-        snprintf(how, sizeof how, "%.150s", c.err.message);
-    else if (c.user_stop)
-        snprintf(how, sizeof how, "stopped by the progress callback");
-    else
-        snprintf(how, sizeof how, "NLopt: %s", nlopt_result_to_string(r));
-    vs_optim_result_finish(res, &c.ev, NULL,
-                           r > 0 && r != NLOPT_MAXEVAL_REACHED && r != NLOPT_MAXTIME_REACHED &&
-                               !c.limit && !c.user_stop,
-                           how);
-    res->n_phases = 1;
-    vs_optim_phase *ph = &res->phases[0];
-    memset(ph, 0, sizeof *ph);
-    ph->steps = c.step;
-    ph->evaluations = c.ev.evaluations;
-    ph->F = ph->f = res->f;
-    ph->max_violation = res->max_violation;
-    snprintf(ph->stop, sizeof ph->stop, "%s", nlopt_result_to_string(r));
+    st = report(&c, r, err);
 out:
     res->evaluations = c.ev.evaluations;
     res->gradients = c.ev.gradients;
