@@ -19,7 +19,7 @@ local rebound = { 27, 28, 29, 90, 91, 92 }
 
 local paths = {}
 for _, method in ipairs { "lfopc", "dynamic-q" } do
-  local study = { method = method, output = out .. "/" .. method,
+  local study = { method = method, output = out .. "/" .. method, resume = true,
                   variables = { { links = compression, min = 0.12, max = 5, name = "compression" },
                                 { links = rebound, min = 0.12, max = 5, name = "rebound" } } }
   for k, v in pairs(common) do study[k] = v end

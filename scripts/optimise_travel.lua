@@ -26,7 +26,7 @@ for _, method in ipairs(methods) do
                   { links = { 27, 28, 29, 90, 91, 92 }, min = 0.12, max = 5, name = "X2 rebound" } },
     objective = function(runs) return runs[1]:vdv4h "mp1" end,
     constraints = { { channel = "axle1.deflection", stat = "absmax", max = limit, name = "travel" } },
-    method = method, output = out .. "/" .. method,
+    method = method, output = out .. "/" .. method, resume = true,
   }
   local s = best.scenarios[1]
   local st = vs.simulate(best.vehicle, s.route, s.options):stats "axle1.deflection"

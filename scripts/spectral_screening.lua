@@ -25,7 +25,7 @@ end
 
 local t0 = vs.wall_clock()
 local screen = vs.sweep{
-  vehicle = v, objective = objective, output = out .. "/screen", progress = false,
+  vehicle = v, objective = objective, output = out .. "/screen", progress = false, resume = true,
   scenarios = { { spectral = true, road = "belgian_paving", speed = 30, name = "paving 30 (spectral)" } },
   variables = { { links = compression, values = values, name = "X1 compression" },
                 { links = rebound, values = values, name = "X2 rebound" } },
