@@ -113,6 +113,17 @@ typedef struct vs_optim_options {
     int literal;       /* LFOPC: 1 = the literal algorithm, without the
                           robustness measures (for comparison only)              */
     int keep_history;  /* 1 (default): record every step in result.history       */
+    double noise;      /* LFOPC: the noise of F at the ΔX scale. 0 (default):
+                          measured on the trajectory when gradients are
+                          differenced with an absolute ΔX (fd_step > 0);
+                          > 0: this value; < 0: no noise test. A phase ends
+                          when NOISE_STEPS steps in a row promise a gain
+                          below it (optim_lfopc.c, deviation 13)           */
+    double eps_f;      /* Dynamic-Q: relative change of f that ends the run
+                          (two accepted iterations in a row; default 1e-5)    */
+    int spherical;     /* Dynamic-Q: 1 = one curvature per function (Snyman &
+                          Hay 2002); 0 (default) = f's curvature per
+                          direction, a diagonal model (optim_dynq.c)          */
     int end_point;     /* 1: the answer is the point the method ended at, not the
                           best feasible point (for inner solvers: Dynamic-Q's
                           subproblem, where LFOPC's trajectory passes within

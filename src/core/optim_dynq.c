@@ -113,6 +113,7 @@
  *     delta = the final largest ρ_k).
  */
 #include "optim_dynq.h"
+#include "optim_lfopc.h"
 #include "optim_vec.h"
 
 #include <math.h>
@@ -120,9 +121,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#ifndef DYNQ_VALUE_FIRST
-#define DYNQ_VALUE_FIRST 0 /* choice 7 */
-#endif
 #define CURV_FLOOR 1e-6  /* choice 1 */
 #define GROW 2.0         /* choice 3 */
 #define GROW_AT 0.9
@@ -137,17 +135,21 @@
  * iterations and then made 994 trials 1e-10 apart at an active bound,
  * every one a real set of simulations. */
 #define STALL_ITERATIONS 12
+/* ... counted only over short steps: a step longer than STALL_STEP
+ * (relative, as εx) is progress of its own. With the nonmonotone
+ * acceptance (choice 5) a curved valley is followed by iterates that need
+ * not improve the best point for a while: Wood's function (HS38) with the
+ * diagonal model stopped at f = 40 after 14 iterations, 12 of them long
+ * accepted steps. */
+#define STALL_STEP 0.1
 #define VIOL_ALLOW 1.0   /* choice 5 */
 #define RESTORE_MIN 1e-12 /* choice 8 */
 #define RELAX 0.1        /* choice 8: curvature relaxation factor */
 #define LIN_TOL 1     /* choice 8 */
 #define RHO_MIN 1e-3     /* choice 8: move limits collapsed below RHO_MIN·eps_x */
-#ifndef REJECT_F_MODE
-#define REJECT_F_MODE 0
-#endif
-#ifndef NONMONOTONE
-#define NONMONOTONE 8
-#endif
+#define NONMONOTONE 8     /* choice 5 */
+#define DIAG_MIN_STEP 1e-3 /* choice 1 */
+
 
 typedef enum { STOP_NONE, STOP_STEP, STOP_RHO, STOP_FTOL, STOP_STALL, STOP_STEPS, STOP_LIMIT, STOP_USER } stop_kind;
 
@@ -174,7 +176,9 @@ typedef struct dynq {
     int n, m, r;
     vs_optim_point cur, trial;
     double *rho, *rho0, *range;  /* n each                                    */
-    double *curv;                /* 1 + m + r: f, g_j, h_j                    */
+    double *curv;                /* 1 + m + r: f, g_j, h_j (spherical)        */
+    double *diag;                /* n: f's curvature per direction (choice 1) */
+    double *diag_saved;          /* n scratch (choice 8's relaxation)         */
     double *scale;               /* 1 + m + r: divisors of the subproblem     */
     double *lo, *hi;             /* n: the box in x                           */
     double *ylo, *yhi, *y0;      /* n: the box in y                           */
@@ -217,6 +221,30 @@ static double curv_floor(const dynq *q)
     return a > 1e-300 ? a : 1e-300;
 }
 
+/* Choice 1, f's model: the curvature per direction. Spherical
+ * (options.spherical): every D_k = a_f. Diagonal (default): the
+ * component-wise secant D_k = (∂_k f(xᵖ) − ∂_k f(xⁱ)) / (xᵖ_k − xⁱ_k), from
+ * the gradients both points already have (it satisfies the weak secant
+ * condition sᵀDs = sᵀy, and is exact for a separable quadratic); where the
+ * step barely moved x_k (|s_k| < DIAG_MIN_STEP·‖s‖∞) the component says
+ * nothing and D_k = a_f. A non-finite value keeps the old D_k; negative
+ * values are floored in the subproblem as a_f is. */
+static void update_diagonal(dynq *q, const vs_optim_point *other)
+{
+    const int n = q->n;
+    double smax = 0;
+    for (int k = 0; k < n; k++)
+        smax = fmax(smax, fabs(q->d[k]));
+    for (int k = 0; k < n; k++) {
+        double a = q->curv[0];
+        if (!q->o->spherical && other->has_gradient && q->cur.has_gradient &&
+            fabs(q->d[k]) >= DIAG_MIN_STEP * smax && q->d[k] != 0)
+            a = (other->df[k] - q->cur.df[k]) / q->d[k];
+        if (isfinite(a))
+            q->diag[k] = a;
+    }
+}
+
 /* Curvatures at the current iterate from the other point `other` (the
  * previous iterate, or a rejected trial point). */
 static void update_curvatures(dynq *q, const vs_optim_point *other, int rejected)
@@ -232,12 +260,12 @@ static void update_curvatures(dynq *q, const vs_optim_point *other, int rejected
                        dd;
             if (!isfinite(a))
                 continue;
-            if (rejected && c == 0 && REJECT_F_MODE == 0)
-                continue;
-            if (rejected && c == 0 && REJECT_F_MODE == 2)
-                a = fmax(a, q->curv[c]);
+            if (rejected && c == 0)
+                continue; /* choice 2: f's curvature is kept on rejection */
             q->curv[c] = a;
         }
+        if (!rejected) /* choice 2: f's model is kept on rejection */
+            update_diagonal(q, other);
     }
 }
 
@@ -254,8 +282,12 @@ static vs_status sub_eval(void *user, const double *y, double *f, double *g, dou
         dd += q->d[k] * q->d[k];
     }
     q->sub_evaluations++;
+    double fq = 0; /* f's quadratic term, per direction */
+    for (int k = 0; k < n; k++)
+        fq += q->diag[k] * q->d[k] * q->d[k];
     for (int c = 0; c < 1 + q->m + q->r; c++) {
-        double v = vs_vec_dot(grad_row(q, &q->cur, c), q->d, n) + 0.5 * q->curv[c] * dd;
+        double v = vs_vec_dot(grad_row(q, &q->cur, c), q->d, n) +
+                   0.5 * (c == 0 ? fq : q->curv[c] * dd);
         if (c > 0)
             v += value_of(q, &q->cur, c);
         v /= q->scale[c];
@@ -279,10 +311,20 @@ static vs_status sub_gradient(void *user, const double *y, double *df, double *d
         const double *row = grad_row(q, &q->cur, c);
         double *out = c == 0 ? df : c <= q->m ? dg + (size_t)(c - 1) * n
                                               : dh + (size_t)(c - 1 - q->m) * n;
-        for (int k = 0; k < n; k++)
-            out[k] = q->rho[k] * (row[k] + q->curv[c] * q->rho[k] * y[k]) / q->scale[c];
+        for (int k = 0; k < n; k++) {
+            double a = c == 0 ? q->diag[k] : q->curv[c];
+            out[k] = q->rho[k] * (row[k] + a * q->rho[k] * y[k]) / q->scale[c];
+        }
     }
     return VS_OK;
+}
+
+static double diag_max(const dynq *q)
+{
+    double a = 0;
+    for (int k = 0; k < q->n; k++)
+        a = fmax(a, q->diag[k]);
+    return a;
 }
 
 /* Build the box and the scales at the current iterate and solve the
@@ -310,7 +352,10 @@ static vs_status solve_subproblem(dynq *q, double *xt, double *t, double *fpred)
         q->yhi[k] = (hi - q->cur.x[k]) / q->rho[k];
         q->y0[k] = 0;
     }
-    q->curv[0] = fmax(q->curv[0], curv_floor(q));
+    const double afloor = curv_floor(q);
+    q->curv[0] = fmax(q->curv[0], afloor);
+    for (int k = 0; k < n; k++)
+        q->diag[k] = fmax(q->diag[k], afloor);
     double rr = vs_vec_dot(q->rho, q->rho, n);
     for (int c = 0; c < 1 + q->m + q->r; c++) {
         const double *row = grad_row(q, &q->cur, c);
@@ -319,7 +364,8 @@ static vs_status solve_subproblem(dynq *q, double *xt, double *t, double *fpred)
             s += (row[k] * q->rho[k]) * (row[k] * q->rho[k]);
         s = sqrt(s);
         if (!(s > 0) || !isfinite(s))
-            s = fmax(fabs(q->curv[c]) * rr, c > 0 ? fabs(value_of(q, &q->cur, c)) : 0);
+            s = fmax(fabs(c == 0 ? diag_max(q) : q->curv[c]) * rr,
+                     c > 0 ? fabs(value_of(q, &q->cur, c)) : 0);
         if (!(s > 0) || !isfinite(s))
             s = 1;
         q->scale[c] = s;
@@ -340,14 +386,18 @@ static vs_status solve_subproblem(dynq *q, double *xt, double *t, double *fpred)
     so.keep_history = 0;
     vs_optim_result sr;
     vs_error e2 = {0};
-    vs_status st = vs_optim_minimize("lfopc", &sp, q->y0, &so, &sr, &e2);
+    /* LFOPC itself, not through the dispatcher: the subproblem is valid by
+     * construction (y0 = 0 inside its box) */
+    vs_status st = vs_optim_result_init(&sr, &sp, "lfopc", &e2);
+    if (st == VS_OK)
+        st = vs_optim_lfopc(&sp, q->y0, &so, &sr, &e2);
     if (st != VS_OK) {
         vs_optim_result_free(&sr);
         return vs_error_set(q->err, st, "dynamic-q: subproblem at iteration %d: %s", q->step,
                             e2.message);
     }
     *t = 0;
-    double dd = 0, lin = 0;
+    double quad = 0, lin = 0;
     for (int k = 0; k < n; k++) {
         double y = sr.x[k];
         if (!isfinite(y))
@@ -357,10 +407,10 @@ static vs_status solve_subproblem(dynq *q, double *xt, double *t, double *fpred)
         xt[k] = x;
         double dk = x - q->cur.x[k];
         *t = fmax(*t, fabs(dk) / q->rho[k]);
-        dd += dk * dk;
+        quad += q->diag[k] * dk * dk;
         lin += q->cur.df[k] * dk;
     }
-    *fpred = q->cur.f + lin + 0.5 * q->curv[0] * dd;
+    *fpred = q->cur.f + lin + 0.5 * quad;
     vs_optim_result_free(&sr);
     return VS_OK;
 }
@@ -443,6 +493,8 @@ static void dynq_free(dynq *q)
     free(q->rho0);
     free(q->range);
     free(q->curv);
+    free(q->diag);
+    free(q->diag_saved);
     free(q->scale);
     free(q->lo);
     free(q->hi);
@@ -472,7 +524,8 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
     if (st != VS_OK)
         return st;
     double *xt = NULL;
-    double **vecs[] = {&q.rho, &q.rho0, &q.range, &q.lo, &q.hi, &q.ylo, &q.yhi, &q.y0, &q.d, &xt};
+    double **vecs[] = {&q.rho, &q.rho0, &q.range, &q.lo, &q.hi, &q.ylo, &q.yhi,
+                       &q.y0,  &q.d,    &q.diag,  &q.diag_saved, &xt};
     for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
         *vecs[i] = calloc((size_t)n, sizeof(double));
     q.curv = calloc((size_t)nc, sizeof *q.curv);
@@ -514,7 +567,7 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
     if ((st = report(&q, &q.cur, &stop)) != VS_OK)
         goto out;
 
-    const double tau = o->feasibility * VS_OPTIM_AIM, eps_f = o->eps_g; /* optim.h */
+    const double tau = o->feasibility * VS_OPTIM_AIM, eps_f = o->eps_f; /* optim.h */
     int iterations = 0, f_small = 0, rejections = 0, n_fref = 0;
     double fref[NONMONOTONE];
     fref[n_fref++] = q.cur.f;
@@ -546,13 +599,16 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
                 break;
             }
             double afloor = curv_floor(&q);
-            if (q.curv[0] <= afloor * (1 + 1e-12)) { /* this was the linear model */
+            if (diag_max(&q) <= afloor * (1 + 1e-12)) { /* this was the linear model */
                 if (fabs(q.cur.f - fpred) / (1 + fabs(q.cur.f)) < LIN_TOL * eps_f)
                     stop = STOP_STEP;
                 break; /* else: a short step that still promises a decrease */
             }
+            memcpy(q.diag_saved, q.diag, (size_t)n * sizeof *q.diag);
             double a_saved = q.curv[0];
             q.curv[0] = afloor;
+            for (int k = 0; k < n; k++)
+                q.diag[k] = afloor;
             if ((st = solve_subproblem(&q, xt, &t, &fpred)) != VS_OK)
                 goto out;
             if (fabs(q.cur.f - fpred) / (1 + fabs(q.cur.f)) < LIN_TOL * eps_f) {
@@ -560,13 +616,15 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
                 break;
             }
             q.curv[0] = fmax(afloor, a_saved * RELAX);
+            for (int k = 0; k < n; k++)
+                q.diag[k] = fmax(afloor, q.diag_saved[k] * RELAX);
         }
         if (stop != STOP_NONE)
             break;
         double best_before = answer(&q)->f;
         iterations++;
         q.step++;
-        st = evaluate(&q, xt, !DYNQ_VALUE_FIRST, &q.trial, &stop);
+        st = evaluate(&q, xt, 1, &q.trial, &stop);
         if (st != VS_OK)
             goto out;
         if (stop == STOP_LIMIT)
@@ -576,16 +634,10 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
         for (int i = 0; i < n_fref; i++)
             fmaxref = fmax(fmaxref, fref[i]);
         int acc = accept(vt, q.trial.f, vc, fmaxref, tau, violation_allowance(&q, xt));
-        if (acc && DYNQ_VALUE_FIRST) { /* choice 7, the other way: now the gradient */
-            st = evaluate(&q, xt, 1, &q.trial, &stop);
-            if (st != VS_OK)
-                goto out;
-            if (stop == STOP_LIMIT)
-                break;
-        }
         if ((st = report(&q, &q.trial, &stop)) != VS_OK)
             goto out;
-        if (answer(&q)->f < best_before - eps_f * (1 + fabs(best_before)))
+        if (answer(&q)->f < best_before - eps_f * (1 + fabs(best_before)) ||
+            rel > STALL_STEP)
             stalled = 0;
         else if (++stalled >= STALL_ITERATIONS) {
             stop = STOP_STALL;

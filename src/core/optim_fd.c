@@ -69,6 +69,7 @@ void vs_optim_options_default(vs_optim_options *o)
     o->max_steps = 1000; /* "Maximum number of steps per phase"               */
     o->max_evaluations = 0;
     o->feasibility = 1e-4; /* the answer's tolerance: see optim.h */
+    o->eps_f = 1e-5;       /* Dynamic-Q's f tolerance (it used eps_g's value) */
     o->literal = 0;
     o->keep_history = 1;
 }
@@ -532,7 +533,8 @@ static vs_status check_options(const vs_optim_options *o, vs_error *err)
     } rules[] = {
         {"delta", o->delta, 0, 1},         {"xmu", o->xmu, 0, 1},
         {"xmumax", o->xmumax, 0, 1},       {"eps_x", o->eps_x, 0, 0},
-        {"eps_g", o->eps_g, 0, 0},         {"feasibility", o->feasibility, 0, 1},
+        {"eps_g", o->eps_g, 0, 0},         {"eps_f", o->eps_f, 0, 0},
+        {"feasibility", o->feasibility, 0, 1},        {"noise", o->noise, -INFINITY, 1},
         {"max_steps", o->max_steps, 1, 0}, {"max_evaluations", (double)o->max_evaluations, 0, 0},
     };
     for (size_t i = 0; i < sizeof rules / sizeof *rules; i++) {

@@ -106,14 +106,18 @@
 #define RESTART_SHRINK 10  /* δ and εx divided by this at each restart         */
 #define RESTART_GAIN 1e-10 /* a restart must lower F by this (relative)        */
 #define WALL_FACTOR 4      /* deviation 10: F may rise by at most 4 × ½‖v_k‖²  */
+#define NOISE_WINDOW 8     /* deviation 13: residuals in the noise estimate    */
+#define NOISE_MIN 4        /* ... needed before the test is made               */
+#define NOISE_STEPS 3      /* accepted steps in a row below the noise: stop     */
 
-typedef enum { STOP_NONE, STOP_GRADIENT, STOP_STEP, STOP_STEPS, STOP_LIMIT, STOP_USER } stop_kind;
+typedef enum { STOP_NONE, STOP_GRADIENT, STOP_STEP, STOP_NOISE, STOP_STEPS, STOP_LIMIT, STOP_USER } stop_kind;
 
 static const char *stop_text(stop_kind s)
 {
     switch (s) {
     case STOP_GRADIENT: return "gradient norm <= eps_g";
     case STOP_STEP: return "step < eps_x";
+    case STOP_NOISE: return "predicted gain below the noise of F";
     case STOP_STEPS: return "max_steps reached";
     case STOP_LIMIT: return "evaluation limit reached";
     case STOP_USER: return "stopped by the progress callback";
@@ -133,6 +137,8 @@ typedef struct lfopc {
     int *active;    /* phase 2: the active inequalities (mb flags)        */
     int step;       /* counts on through the phases, as in lfopc.out      */
     int phase_steps;
+    int noise_on;   /* deviation 13 applies (finite differences, ΔX > 0)  */
+    double noise;   /* the last noise estimate of F (deviation 13)        */
     vs_error *err;
     char limit_message[VS_ERROR_MSG_MAX];
 } lfopc;
@@ -299,6 +305,58 @@ static double force(const lfopc *c, const vs_optim_point *pt, double *a)
     return F;
 }
 
+/* Deviation 13: the noise of F at the ΔX scale, measured on the
+ * trajectory for free. Over an accepted step d = x_{k+1} − x_k the
+ * trapezoidal rule F_{k+1} − F_k = −½(a_k + a_{k+1})ᵀd is exact for a
+ * quadratic, so its residual is third order in ‖d‖ for a smooth F; with
+ * F from simulations and a ΔX-differenced gradient it is the jitter of F
+ * (and the gradient's noise times the step). The estimate is the median
+ * |residual| of the last NOISE_WINDOW accepted steps (options.noise > 0
+ * fixes it instead). */
+typedef struct noise_meter {
+    double r[NOISE_WINDOW];
+    int count, low;
+} noise_meter;
+
+static double noise_level(const lfopc *c, const noise_meter *nm)
+{
+    if (c->o->noise > 0)
+        return c->o->noise;
+    int k = nm->count < NOISE_WINDOW ? nm->count : NOISE_WINDOW;
+    if (k < NOISE_MIN)
+        return 0;
+    double v[NOISE_WINDOW];
+    memcpy(v, nm->r, (size_t)k * sizeof *v);
+    for (int i = 1; i < k; i++) /* insertion sort: k <= 8 */
+        for (int j = i; j > 0 && v[j - 1] > v[j]; j--) {
+            double t = v[j];
+            v[j] = v[j - 1];
+            v[j - 1] = t;
+        }
+    return k % 2 ? v[k / 2] : 0.5 * (v[k / 2 - 1] + v[k / 2]);
+}
+
+/* After an accepted step from x (force a, value F) to xn (an, Fn): record
+ * the residual; return 1 when NOISE_STEPS steps in a row promised (by the
+ * linear model, aᵀd) a gain below the noise. */
+static int noise_stop(lfopc *c, noise_meter *nm, const double *x, const double *a, double F,
+                      const double *xn, const double *an, double Fn)
+{
+    double lin = 0, trap = 0;
+    for (int i = 0; i < c->n; i++) {
+        double d = xn[i] - x[i];
+        lin += a[i] * d;
+        trap += 0.5 * (a[i] + an[i]) * d;
+    }
+    nm->r[nm->count++ % NOISE_WINDOW] = fabs(Fn - F + trap);
+    double sigma = noise_level(c, nm);
+    c->noise = sigma;
+    if (!(sigma > 0))
+        return 0;
+    nm->low = lin < sigma ? nm->low + 1 : 0;
+    return nm->low >= NOISE_STEPS;
+}
+
 /* One LFOP run from `start` (evaluated, with gradients), step limit delta,
  * step tolerance eps_x; steps count into c->phase_steps against max_steps.
  * `out` gets the result (best point, or the last one when literal). */
@@ -327,6 +385,7 @@ static vs_status lfop_run(lfopc *c, lfop_work *w, const vs_optim_point *start, d
     }
     int interferences = 0, s = 0, j = LFOP_J;
     double p = 1;
+    noise_meter nm = {{0}, 0, 0};
     for (;;) {
         /* step control */
         double vn = vs_vec_norm(w->v, n);
@@ -397,6 +456,8 @@ static vs_status lfop_run(lfopc *c, lfop_work *w, const vs_optim_point *start, d
             int unstable = !literal && Fn - Fk > WALL_FACTOR * 0.5 * vkn * vkn;
             if (!unstable && vs_vec_norm(w->vnew, n) > vs_vec_norm(w->v, n)) { /* kinetic energy rose: F fell */
                 interferences = 0;
+                int quiet = c->noise_on &&
+                            noise_stop(c, &nm, w->xk, w->ak, Fk, w->trial.x, w->anew, Fn);
                 Fk = Fn;
                 for (int i = 0; i < n; i++) {
                     w->xprev[i] = w->xk[i];
@@ -406,6 +467,10 @@ static vs_status lfop_run(lfopc *c, lfop_work *w, const vs_optim_point *start, d
                     w->ak[i] = w->anew[i];
                 }
                 vs_optim_point_copy(&w->cur, &w->trial, &c->ev);
+                if (quiet) {
+                    *stop = STOP_NOISE;
+                    goto done;
+                }
                 break;
             }
             /* interference: back to the midpoint, energy out */
@@ -603,6 +668,10 @@ vs_status vs_optim_lfopc(const vs_optim_problem *p, const double *x0, const vs_o
                          vs_optim_result *res, vs_error *err)
 {
     lfopc c = {.p = p, .o = o, .res = res, .n = p->n, .r = p->r, .err = err};
+    /* deviation 13: only where F is known to be noisy at the ΔX scale (an
+     * absolute ΔX, differenced) or the user gave its noise */
+    c.noise_on = !o->literal && o->noise >= 0 &&
+                 (o->noise > 0 || (!p->gradient && p->fd_step > 0));
     vs_status st = vs_optim_eval_init(&c.ev, p, o, err);
     if (st != VS_OK)
         return st;
@@ -711,9 +780,12 @@ vs_status vs_optim_lfopc(const vs_optim_problem *p, const double *x0, const vs_o
     char how[VS_ERROR_MSG_MAX];
     if (stop == STOP_LIMIT)
         snprintf(how, sizeof how, "phase %d: %.140s", c.phase, c.limit_message);
+    else if (stop == STOP_NOISE)
+        snprintf(how, sizeof how, "phase %d: %s (%.3g)", c.phase, stop_text(stop), c.noise);
     else
         snprintf(how, sizeof how, "phase %d: %s", c.phase, stop_text(stop));
-    vs_optim_result_finish(res, &c.ev, &pt, stop == STOP_GRADIENT || stop == STOP_STEP, how);
+    vs_optim_result_finish(res, &c.ev, &pt,
+                           stop == STOP_GRADIENT || stop == STOP_STEP || stop == STOP_NOISE, how);
 out:
     res->evaluations = c.ev.evaluations;
     res->gradients = c.ev.gradients;

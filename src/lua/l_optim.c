@@ -329,7 +329,7 @@ static const char *const known_keys[] = {"f", "x0", "lower", "upper", "inequalit
                                          "constraints", "check", NULL};
 static const char *const known_options[] = {
     "delta", "xmu", "xmumax", "eps_x", "eps_g", "max_steps", "max_evaluations", "fd_step",
-    "floor", "feasibility", "literal", "history", NULL};
+    "floor", "feasibility", "literal", "history", "noise", "eps_f", "curvature", NULL};
 
 /* Optional array field of numbers with exactly n entries (NULL if nil). */
 static double *bounds_field(lua_State *L, int t, const char *key, int n)
@@ -560,6 +560,17 @@ static int l_minimize(lua_State *L)
     o.max_steps = (int)integer_option(L, opts, "max_steps", o.max_steps, 1, INT_MAX);
     o.max_evaluations = (long)integer_option(L, opts, "max_evaluations", 0, 0, 9007199254740992.0);
     o.feasibility = option(L, opts, "feasibility", o.feasibility);
+    o.noise = option(L, opts, "noise", o.noise);
+    o.eps_f = option(L, opts, "eps_f", o.eps_f);
+    if (opts) { /* Dynamic-Q's model of f: "diagonal" (default) or "spherical" */
+        int ct = lua_getfield(L, opts, "curvature");
+        const char *cv = ct == LUA_TSTRING ? lua_tostring(L, -1) : NULL;
+        if (ct != LUA_TNIL && (!cv || (strcmp(cv, "diagonal") && strcmp(cv, "spherical"))))
+            vs_lua_error(L, "minimize: options.curvature = %s: \"diagonal\" or \"spherical\"",
+                         cv ? cv : luaL_typename(L, -1));
+        o.spherical = cv && strcmp(cv, "spherical") == 0;
+        lua_pop(L, 1);
+    }
     if (opts) {
         lua_getfield(L, opts, "literal");
         o.literal = lua_toboolean(L, -1);
