@@ -7,7 +7,8 @@
 --          (static deflection and bounce frequency constrained);
 --   okapi  the Okapi 6x6 on Belgian paving at 30 km/h, six damper variables
 --          (scripts/okapi_case_study.lua's belgian30).
--- Every method runs with its DEFAULT options; NLopt methods are capped at
+-- Every method runs with its DEFAULT options ("dynamic-q:spherical" names
+-- Dynamic-Q with options.curvature = "spherical"); NLopt methods are capped at
 -- 1 500 simulations (with ΔX = 0.05 differences of simulated VDVs their own
 -- tolerances are not met). "best known" is the lowest F any method reached
 -- in this run, or REF=<F> from the environment (e.g. the best of earlier
@@ -39,7 +40,8 @@ local studies = {
   ["2"] = function() return { vehicle = demo, variables = demo_variables(2), scenarios = belgian30, criteria = mean_vdv } end,
   ["7"] = function() return { vehicle = demo, variables = demo_variables(7), scenarios = belgian30, criteria = mean_vdv } end,
   ["7r"] = function()
-    local realistic = dofile(vs.source_dir and vs.source_dir .. "/scripts/demo_realistic.lua" or "scripts/demo_realistic.lua")
+    local here = (debug.getinfo(1, "S").source:match "^@(.*/)") or "./"
+    local realistic = dofile(here .. "../scripts/demo_realistic.lua")
     return realistic.study(demo)
   end,
   okapi = function()
@@ -79,8 +81,11 @@ for _, key in ipairs(which == "all" and order or { which }) do
     local t0 = vs.wall_clock()
     local dir = string.format("%s-%s-%s", tmp, key, method)
     local study = studies[key]()
-    study.method, study.progress, study.output = method, false, dir
-    study.options = method:find "^nlopt" and { max_evaluations = 1500 } or nil
+    -- "dynamic-q:spherical": a method with options.curvature
+    local name, curvature = method:match "^([^:]+):?(.*)$"
+    study.method, study.progress, study.output = name, false, dir
+    study.options = name:find "^nlopt" and { max_evaluations = 1500 } or nil
+    if curvature ~= "" then study.options = { curvature = curvature } end
     local ok, r = pcall(vs.optimise, study)
     if ok then
       results[method] = { f = r.f, x = r.x, trace = trace(r, #study.variables, #(study.constraints or {})),

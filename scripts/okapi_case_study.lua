@@ -46,11 +46,10 @@ local variables = {
 -- c5 25 900 / 37 368
 local suggestion1 = { 0.40 / 0.20, 0.83 / 0.55, 7130 / 3310, 27310 / 16175, 8500 / 11818, 25900 / 37368 }
 
--- LFOPC's penalty phase 1 creeps along the bounds that are active here for
--- hundreds of steps with noisy ΔX = 0.05 gradients (belgian30 used 9 429
--- simulations with the default 1 000 steps per phase): 300 steps per phase
--- keep a scenario within minutes; each phase returns its best point.
-local options = { max_steps = 300 }
+-- Every method with its default options: LFOPC's bounds are walls and its
+-- phases end when a step promises less than the measured noise of F
+-- (belgian30: 231 simulations, where 9 429 once crept along the bounds).
+local options = nil
 
 local function scenario_entry(s)
   return { route = s.route, speed = s.speed, name = s.name, options = { tyre = s.tyre or "point" } }

@@ -5,13 +5,19 @@
 --   two variables: X1 scales the compression slopes c1..c3 of both dampers
 --     (parameters 24-26, 87-89), X2 the rebound slopes c4..c6 (27-29, 90-92);
 --   seven variables: X1 every spring slope front and rear (12-17, 75-80),
---     X2..X7 each damper slope ci front and rear (24+i / 87+i).
+--     X2..X7 each damper slope ci front and rear (24+i / 87+i);
+--   7r: the seven variables with the constraints a designer would add (ride
+--     frequency >= 1 Hz, body damping >= 0.25; scripts/demo_realistic.lua):
+--     without them every variable runs to its 0.12 bound.
 -- Prints baseline -> optimum, X and the simulations used beside the thesis's
 -- published values, and writes out/optimise_demo_2var/ and _7var/ (lfopc.out,
 -- lfopc.grf, history, plots, the optimised vehicle, baseline-vs-optimum report).
--- Run: build/vehsim scripts/optimise_demo.lua [2|7|both] [output-dir]
+-- Run: build/vehsim scripts/optimise_demo.lua [2|7|7r|both|all] [output-dir] [method]
 local which = arg and arg[1] or "both"
 local out = arg and arg[2] or "out"
+local method = arg and arg[3] or "lfopc"
+local here = (debug.getinfo(1, "S").source:match "^@(.*/)") or "./"
+local realistic = dofile(here .. "demo_realistic.lua")
 local vehicle = vs.vehicle.load(vs.data_dir .. "/vehicles/demo4x4.lua")
 local scenario = { route = "belgian_paving", speed = 30, name = "belgian30" }
 local criteria = { { numbers = { 1, 2, 3, 4 }, weight = 0.25, abs = true } }
@@ -39,6 +45,14 @@ local studies = {
     thesis = { f0 = 18.60, f = 13.85, x = { 0.865, 0.995, 0.129, 1.179, 0.121, 0.121, 1.00 }, steps = 115,
                simulations = 920, minutes = 79 },
   },
+  ["7r"] = {
+    title = "seven variables, ride frequency >= 1 Hz and body damping >= 0.25",
+    variables = realistic.variables(),
+    constraints = realistic.study(vehicle).constraints,
+    -- the thesis's seven-variable run (it had no such constraints), for comparison
+    thesis = { f0 = 18.60, f = 13.85, x = { 0.865, 0.995, 0.129, 1.179, 0.121, 0.121, 1.00 }, steps = 115,
+               simulations = 920, minutes = 79 },
+  },
 }
 
 local function run_study(key)
@@ -47,7 +61,7 @@ local function run_study(key)
   local wall = vs.wall_clock()
   local best = vs.optimise {
     vehicle = vehicle, scenarios = { scenario }, variables = s.variables, criteria = criteria,
-    method = "lfopc", output = dir,
+    constraints = s.constraints, method = method, output = dir,
   }
   wall = vs.wall_clock() - wall
   local steps = #best.result.history
@@ -60,7 +74,14 @@ local function run_study(key)
   for k, var in ipairs(s.variables) do
     print(string.format("%-22s %14.3f %14.3f", var.name, best.x[k], s.thesis.x[k]))
   end
-  print(string.format("%-22s %14d %14d", "LFOP steps", steps, s.thesis.steps))
+  if s.constraints then
+    local f, z = realistic.measures(vehicle, s.variables, best.x)
+    local f0, z0 = realistic.measures(vehicle, s.variables, { 1, 1, 1, 1, 1, 1, 1 })
+    print(string.format("%-22s %14s %14s", "ride frequency (Hz)", string.format("%.3f (%.3f)", f, f0), "-"))
+    print(string.format("%-22s %14s %14s", "body damping", string.format("%.3f (%.3f)", z, z0), "-"))
+    print("(baseline in brackets; the thesis's run had no such constraints)")
+  end
+  print(string.format("%-22s %14d %14d", method == "lfopc" and "LFOP steps" or "iterations", steps, s.thesis.steps))
   print(string.format("%-22s %14d %14d", "simulations", best.simulations, s.thesis.simulations))
   print(string.format("%-22s %13.1fs %13dm", "wall time", wall, s.thesis.minutes))
   print(string.format("(%d workers; the thesis: an 800 MHz Pentium III)", vs.workers()))
@@ -69,7 +90,8 @@ local function run_study(key)
   return best
 end
 
-for _, key in ipairs(which == "both" and { "2", "7" } or { which }) do
-  if not studies[key] then error("usage: optimise_demo.lua [2|7|both] [output-dir]", 0) end
+local keys = which == "both" and { "2", "7" } or which == "all" and { "2", "7", "7r" } or { which }
+for _, key in ipairs(keys) do
+  if not studies[key] then error("usage: optimise_demo.lua [2|7|7r|both|all] [output-dir] [method]", 0) end
   run_study(key)
 end

@@ -135,13 +135,18 @@
  * iterations and then made 994 trials 1e-10 apart at an active bound,
  * every one a real set of simulations. */
 #define STALL_ITERATIONS 12
-/* ... counted only over short steps: a step longer than STALL_STEP
- * (relative, as εx) is progress of its own. With the nonmonotone
- * acceptance (choice 5) a curved valley is followed by iterates that need
- * not improve the best point for a while: Wood's function (HS38) with the
- * diagonal model stopped at f = 40 after 14 iterations, 12 of them long
- * accepted steps. */
+/* With the diagonal model the count restarts at every step longer than
+ * STALL_STEP (relative, as εx): with the nonmonotone acceptance (choice
+ * 5) such steps explore without improving the best point for a while:
+ * Wood's function (HS38) stopped at f = 40 after 14 iterations, 12 of them
+ * long steps to the move limits, and HS26 at f = 21. Measured, the other
+ * ways (long steps not counted; only long accepted descents reset) solved
+ * 39 of the 44 HS problems against 40. The spherical model keeps the rule
+ * as it was: with the reset, the two-variable demo study's noisy iterates
+ * bounced across the optimum at long steps for 708 simulations (57
+ * without). */
 #define STALL_STEP 0.1
+
 #define VIOL_ALLOW 1.0   /* choice 5 */
 #define RESTORE_MIN 1e-12 /* choice 8 */
 #define RELAX 0.1        /* choice 8: curvature relaxation factor */
@@ -158,7 +163,7 @@ static const char *stop_text(stop_kind s)
     switch (s) {
     case STOP_STEP: return "relative step < eps_x";
     case STOP_RHO: return "move limits < eps_x";
-    case STOP_FTOL: return "relative change in f < eps_g (twice)";
+    case STOP_FTOL: return "relative change in f < eps_f (twice)";
     case STOP_STALL: return "no improvement of the best point in 12 iterations";
     case STOP_STEPS: return "max_steps iterations reached";
     case STOP_LIMIT: return "evaluation limit reached";
@@ -637,7 +642,7 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
         if ((st = report(&q, &q.trial, &stop)) != VS_OK)
             goto out;
         if (answer(&q)->f < best_before - eps_f * (1 + fabs(best_before)) ||
-            rel > STALL_STEP)
+            (!o->spherical && rel > STALL_STEP))
             stalled = 0;
         else if (++stalled >= STALL_ITERATIONS) {
             stop = STOP_STALL;

@@ -109,6 +109,7 @@
 #define NOISE_WINDOW 8     /* deviation 13: residuals in the noise estimate    */
 #define NOISE_MIN 4        /* ... needed before the test is made               */
 #define NOISE_STEPS 3      /* accepted steps in a row below the noise: stop     */
+#define NOISE_SCALE 2      /* residuals only of steps <= 2 ΔX long             */
 
 typedef enum { STOP_NONE, STOP_GRADIENT, STOP_STEP, STOP_NOISE, STOP_STEPS, STOP_LIMIT, STOP_USER } stop_kind;
 
@@ -310,9 +311,12 @@ static double force(const lfopc *c, const vs_optim_point *pt, double *a)
  * trapezoidal rule F_{k+1} − F_k = −½(a_k + a_{k+1})ᵀd is exact for a
  * quadratic, so its residual is third order in ‖d‖ for a smooth F; with
  * F from simulations and a ΔX-differenced gradient it is the jitter of F
- * (and the gradient's noise times the step). The estimate is the median
- * |residual| of the last NOISE_WINDOW accepted steps (options.noise > 0
- * fixes it instead). */
+ * (and the gradient's noise times the step). Only steps up to
+ * NOISE_SCALE·ΔX long count: on longer ones the third-order term of a
+ * smooth but curved F dominates (the realistic demo study's first steps of
+ * length δ = 1 had residuals of 1.7 against a jitter of ~0.01). The
+ * estimate is the median |residual| of the last NOISE_WINDOW such steps
+ * (options.noise > 0 fixes it instead). */
 typedef struct noise_meter {
     double r[NOISE_WINDOW];
     int count, low;
@@ -342,13 +346,15 @@ static double noise_level(const lfopc *c, const noise_meter *nm)
 static int noise_stop(lfopc *c, noise_meter *nm, const double *x, const double *a, double F,
                       const double *xn, const double *an, double Fn)
 {
-    double lin = 0, trap = 0;
+    double lin = 0, trap = 0, dd = 0;
     for (int i = 0; i < c->n; i++) {
         double d = xn[i] - x[i];
         lin += a[i] * d;
         trap += 0.5 * (a[i] + an[i]) * d;
+        dd += d * d;
     }
-    nm->r[nm->count++ % NOISE_WINDOW] = fabs(Fn - F + trap);
+    if (sqrt(dd) <= NOISE_SCALE * c->p->fd_step)
+        nm->r[nm->count++ % NOISE_WINDOW] = fabs(Fn - F + trap);
     double sigma = noise_level(c, nm);
     c->noise = sigma;
     if (!(sigma > 0))

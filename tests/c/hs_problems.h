@@ -450,7 +450,11 @@ static const hs_problem hs_problems[] = {
     {12, 2, 1, 0, {0, 0}, N2, -30, hs12, NULL, NAN, "OPTI 12"},
     {14, 2, 1, 1, {2, 2}, N2, 9 - 2.875 * 2.6457513110645906, hs14, NULL, NAN, "OPTI 14"},
     {15, 2, 2, 0, {-2, 1}, {-I, -I}, {0.5, I}, 306.5, hs15, NULL, 360.379767, "OPTI 15"},
-    {16, 2, 2, 0, {-2, 1}, {-0.5, -I}, {0.5, 1}, 0.25, hs16, NULL, NAN, "OPTI 16"},
+    /* HS16's second local minimum, derived by hand: the vertex x1 = -0.5 (the
+     * bound; x0 is moved onto it), x2 = 1/sqrt(2) (x1 + x2^2 = 0), where both
+     * feasible directions raise f: f = 100(1/sqrt(2) - 1/4)^2 + 9/4 */
+    {16, 2, 2, 0, {-2, 1}, {-0.5, -I}, {0.5, 1}, 0.25, hs16, NULL,
+     100 * (0.70710678118654752 - 0.25) * (0.70710678118654752 - 0.25) + 2.25, "OPTI 16"},
     {18, 2, 2, 0, {2, 2}, {2, 0}, {50, 50}, 5, hs18, NULL, NAN, "OPTI 18"},
     {20, 2, 3, 0, {-2, 1}, {-0.5, -I}, {0.5, I}, 81.5 - 25 * 1.7320508075688772, hs20, NULL, 40.19873724,
      "OPTI 20"},

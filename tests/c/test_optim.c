@@ -424,11 +424,8 @@ static const struct {
     int id;
     const char *why;
 } dynq_hard[] = {
-    {1, "Rosenbrock: one curvature for all directions makes the spherical model a "
-        "Barzilai-Borwein-like gradient method in the curved valley; 1000 iterations end "
-        "at |f - f*| ~ 4e-3"},
-    {16, "ends at f = 23.14, the point nlopt.slsqp, ccsaq, mma and cobyla also reach"},
-    {38, "Wood's function, the same valley problem as HS1 in four variables"},
+    {16, "second local minimum f = 23.14 at the vertex (-0.5, 1/sqrt 2), the point "
+         "nlopt.slsqp, ccsaq, mma and cobyla also reach"},
     {0, NULL},
 };
 
@@ -482,8 +479,9 @@ static void test_hs_dynq(void)
            core_dq, n_core, core_lf, n_core, core_ev_dq, core_ev_lf, fewer, n_core);
     for (int i = 0; dynq_hard[i].why; i++)
         printf("  dynamic-q known hard: HS%d — %s\n", dynq_hard[i].id, dynq_hard[i].why);
-    /* HS1 is the one docs/theory/optimisers.md problem Dynamic-Q misses (dynq_hard) */
-    CHECK(core_dq >= core_lf - 1);
+    /* every docs/theory/optimisers.md problem, HS1 included since the
+     * diagonal model (issue 19) */
+    CHECK(core_dq >= core_lf);
     CHECK(core_ev_dq < core_ev_lf);
     CHECK(2 * fewer > n_core);
 }
