@@ -9,7 +9,16 @@
  * simulations), and the subproblem's solution is the trial point.
  *
  * Choices (each documented here, as docs/theory/optimisers.md says):
- *  1. Curvatures. a_c = 2[c(xᵖ) − c(xⁱ) − ∇c(xⁱ)ᵀ(xᵖ − xⁱ)] / ‖xᵖ − xⁱ‖²,
+ *  1. Curvatures. f's model is DIAGONAL by default (options.spherical = 0):
+ *     f̃ = f(xⁱ) + ∇f(xⁱ)ᵀd + ½·Σ_k D_k·d_k², D_k the component-wise secant
+ *     of the two gradients (update_diagonal). With one curvature for all
+ *     directions the model is isotropic and behaves like a gradient method
+ *     in a curved valley: HS1 (Rosenbrock) and HS38 (Wood) failed; with
+ *     D_k both pass, 40 of the 44 HS problems against 38, and the vehicle
+ *     studies need as many or fewer simulations (docs/optimisation.md).
+ *     The spherical value, for the constraints always and for f with
+ *     options.spherical = 1 (and D_k's fallback):
+ *     a_c = 2[c(xᵖ) − c(xⁱ) − ∇c(xⁱ)ᵀ(xᵖ − xⁱ)] / ‖xᵖ − xⁱ‖²,
  *     the formula of docs/theory/optimisers.md, for f and every g_j, h_j, where xᵖ is
  *     the previous iterate (a = 0 at x0). A non-finite value (an infinite
  *     g, allowed as "far outside") keeps the old curvature. Constraint
@@ -23,9 +32,11 @@
  *     same formula from the trial point xᵗ in place of xᵖ, so they are exact
  *     along the direction that failed and the re-solved step lands on a
  *     curved constraint (in effect a second-order correction). f's
- *     curvature is NOT updated on rejection (REJECT_F_MODE 0): measured,
- *     replacing it (mode 1) or taking the larger (mode 2) made HS1, HS27,
- *     HS100 worse — the exact curvature across a curved valley is large
+ *     curvature is NOT updated on rejection: measured (spherical model),
+ *     replacing it or taking the larger made HS1, HS27, HS100 worse; with
+ *     the diagonal model, raising D_k to the rejected step's secant solved
+ *     34 of 44 HS problems instead of 38 (measured before the stall rule of
+ *     choice 8 got its long-step reset) — the exact curvature across a curved valley is large
  *     and then throttles every later step along it; the shrunk move limit
  *     is what keeps the next step safe.
  *  3. Move limits ρ_k: ρ_k(0) = options.delta·max(1, |x0_k|), at most half
@@ -74,6 +85,8 @@
  *     evaluation layer's best feasible point (within options.feasibility,
  *     optim_fd.c), or
  *     when none was feasible the least infeasible one.
+ *     The subproblem calls vs_optim_lfopc directly (it is valid by
+ *     construction), not through the method dispatcher.
  *  6. Bounds and floor: x0 is moved into the bounds and up to the floor
  *     (HS21 starts outside its bounds); the trial point is clipped into
  *     the box, so every point evaluated respects the bounds and the floor
@@ -83,7 +96,8 @@
  *     parallel round per iteration; values first and the gradient after
  *     acceptance would be two rounds and one repeated simulation per
  *     accepted iterate, for 12 % fewer evaluations over the 44 HS problems
- *     (9326 against 10615). DYNQ_VALUE_FIRST 1 selects that variant.
+ *     (9326 against 10615, measured with an experimental build; only this
+ *     default is built and tested).
  *  8. Stopping. Before each evaluation, on the subproblem's step d:
  *       - ‖d‖/(1 + ‖xⁱ‖) ≥ εx (options.eps_x, default 1e-3): evaluate xᵗ;
  *       - xⁱ infeasible (v > τ): evaluate anyway (a restoration step);
@@ -99,9 +113,9 @@
  *         again, until the step reaches εx or the linear model's step is
  *         taken. These extra solves cost no simulations.
  *     After an accepted step: |Δf|/(1 + |f|) < εf on F_TEST_COUNT = 2
- *     consecutive accepted iterations → converged. εf = options.eps_g
- *     (default 1e-5: the options have no f tolerance of their own, and ε_g
- *     has no other use here). Also: options.max_steps iterations (1000),
+ *     consecutive accepted iterations → converged. εf = options.eps_f
+ *     (default 1e-5, the value it had when it borrowed eps_g). Also:
+ *     STALL_ITERATIONS without a better best point. Also: options.max_steps iterations (1000),
  *     the evaluation limit, the progress callback (clean stops: the best
  *     point). "converged" also requires v(x) ≤ options.feasibility, as for
  *     LFOPC.

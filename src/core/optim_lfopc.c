@@ -83,6 +83,20 @@
  *     inequality set (always <= 0 now, so they never add to P or enter
  *     the active set). Unlike the other deviations this holds with
  *     options.literal too: it is the evaluation layer's guarantee.
+ * 13. Stopping in the noise (noise_stop): with gradients differenced at an
+ *     absolute ΔX (simulations), ‖∇F‖ ≤ εg and the step tolerance are never
+ *     met near the optimum: the noisy force keeps the particle moving, and
+ *     phases ran to max_steps creeping along the active bounds (the Okapi
+ *     belgian30 study: 1 477 simulations, 9 429 with the bounds as
+ *     penalties). The noise of F at the ΔX scale is measured on the
+ *     trajectory (the trapezoidal residual of accepted steps no longer
+ *     than 2·ΔX; noise_meter) and a phase ends when NOISE_STEPS accepted
+ *     steps in a row promised, by the linear model aᵀd, a decrease below
+ *     it. Measured with the default options: belgian30 231 simulations
+ *     (F 11.144, 0.2 % above the long run's 11.120), the two-variable demo
+ *     39 instead of 81 (F equal to 0.04 %); on the HS problems (relative
+ *     step) it is off, so their results are unchanged. options.noise > 0
+ *     gives the level, < 0 switches the test off.
  * Also: the velocity is scaled down so that no step exceeds δ even when Δt
  * was just magnified (the literal order limits before magnifying). */
 #include "optim_lfopc.h"
