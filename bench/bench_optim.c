@@ -45,8 +45,10 @@ static vs_status eval(void *user, const double *x, double *f, double *g, double 
 
 int main(void)
 {
-    static const char *const methods[] = {"lfopc",     "dynamic-q",    "nlopt.slsqp", "nlopt.ccsaq",
-                                          "nlopt.mma", "nlopt.cobyla", "nlopt.bobyqa"};
+    /* "dynamic-q/sph": Dynamic-Q with options.spherical (one curvature for f) */
+    static const char *const methods[] = {"lfopc",       "dynamic-q",   "dynamic-q/sph",
+                                          "nlopt.slsqp", "nlopt.ccsaq", "nlopt.mma",
+                                          "nlopt.cobyla", "nlopt.bobyqa"};
     enum { NM = sizeof methods / sizeof *methods };
     int passes[NM] = {0}, runs[NM] = {0};
     long evals[NM] = {0}, reach[HS_COUNT][NM];
@@ -75,7 +77,10 @@ int main(void)
             p.fd_step = 0;
             vs_optim_result res;
             vs_error err;
-            if (vs_optim_minimize(methods[mi], &p, pb->x0, &o, &res, &err) != VS_OK) {
+            vs_optim_options om = o;
+            om.spherical = strcmp(methods[mi], "dynamic-q/sph") == 0;
+            const char *name = om.spherical ? "dynamic-q" : methods[mi];
+            if (vs_optim_minimize(name, &p, pb->x0, &om, &res, &err) != VS_OK) {
                 printf(" %19s", "r");
                 vs_optim_result_free(&res);
                 continue;
