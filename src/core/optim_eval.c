@@ -68,6 +68,7 @@ void vs_optim_options_default(vs_optim_options *o)
     o->max_steps = 1000; /* "Maximum number of steps per phase"               */
     o->max_evaluations = 0;
     o->feasibility = 1e-4; /* the answer's tolerance: see optim.h */
+    o->eps_f = 1e-5;       /* Dynamic-Q's f tolerance (it used eps_g's value) */
     o->literal = 0;
     o->keep_history = 1;
 }
