@@ -143,7 +143,12 @@ int main(int argc, char **argv)
         jobs[i].options.speed = kmh[i] / 3.6;
         jobs[i].options.t_end = vs_route_end(route) / jobs[i].options.speed;
     }
-    vs_pool *pool = vs_pool_new(0); /* one thread per processor */
+    int workers; /* VEHSIM_WORKERS, as the vehsim program reads it (0: one per processor) */
+    if (vs_pool_workers_parse("VEHSIM_WORKERS", getenv("VEHSIM_WORKERS"), &workers, &err) != VS_OK) {
+        vs_route_free(route);
+        return fail(&err);
+    }
+    vs_pool *pool = vs_pool_new(workers);
     if (!pool) {
         fprintf(stderr, "simulate_vdv: cannot start the worker threads\n");
         vs_route_free(route);

@@ -1,8 +1,11 @@
 /* pool.c — worker threads for independent jobs (see pool.h). */
 #include "pool.h"
 
+#include <errno.h>
 #include <pthread.h>
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <unistd.h>
 
 struct vs_pool {
@@ -131,4 +134,23 @@ void vs_pool_run(vs_pool *p, int n, void (*job)(void *ctx, int i), void *ctx)
         pthread_cond_wait(&p->done, &p->lock);
     p->n = 0;
     pthread_mutex_unlock(&p->lock);
+}
+
+vs_status vs_pool_workers_parse(const char *what, const char *text, int *n, vs_error *err)
+{
+    *n = 0;
+    if (!text || !*text)
+        return VS_OK;
+    char *end;
+    errno = 0;
+    long v = strtol(text, &end, 10);
+    if (errno || *end || end == text || v < 0 || v > VS_POOL_MAX_WORKERS) {
+        char shown[48];
+        snprintf(shown, sizeof shown, "%.40s%s", text, strlen(text) > 40 ? "..." : "");
+        return vs_error_set(err, VS_ERR_INPUT,
+                            "%s = '%s': give 1..%d worker threads, or 0 for one per processor "
+                            "(refused, not clamped)", what, shown, VS_POOL_MAX_WORKERS);
+    }
+    *n = (int)v;
+    return VS_OK;
 }

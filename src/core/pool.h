@@ -8,6 +8,8 @@
 #ifndef VS_POOL_H
 #define VS_POOL_H
 
+#include "error.h"
+
 typedef struct vs_pool vs_pool;
 
 /* The most threads a pool takes (vs.workers and VEHSIM_WORKERS refuse more). */
@@ -22,6 +24,13 @@ vs_pool *vs_pool_new(int n_workers);
 void vs_pool_free(vs_pool *pool);
 
 int vs_pool_workers(const vs_pool *pool);
+
+/* The worker count a setting asks for, as VEHSIM_WORKERS gives it: a whole
+ * number 0..VS_POOL_MAX_WORKERS (0: one per processor; NULL or "" is 0).
+ * Anything else is VS_ERR_INPUT naming `what` and the text (refused, not
+ * clamped). A C program reads getenv("VEHSIM_WORKERS") through this to
+ * size its pool as the vehsim program does. */
+vs_status vs_pool_workers_parse(const char *what, const char *text, int *n, vs_error *err);
 
 /* Number of online processors (at least 1). */
 int vs_pool_cpu_count(void);

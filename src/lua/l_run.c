@@ -11,7 +11,6 @@
  *   run:vehicle() -> the vehicle as simulated (preloads after equilibrium)
  * A diverging simulation raises its error (time, DOF, last state) unless
  * opts.partial is true, when the partial run and the message are returned. */
-#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -245,19 +244,11 @@ static int pool_gc(lua_State *L)
 /* VEHSIM_WORKERS, under the limits of vs.workers (0..VS_POOL_MAX_WORKERS). */
 static int env_workers(lua_State *L)
 {
-    const char *env = getenv("VEHSIM_WORKERS");
-    if (!env || !*env)
-        return 0;
-    char *end;
-    errno = 0;
-    long n = strtol(env, &end, 10);
-    if (errno || *end || end == env || n < 0 || n > VS_POOL_MAX_WORKERS) {
-        char shown[48];
-        snprintf(shown, sizeof shown, "%.40s%s", env, strlen(env) > 40 ? "..." : "");
-        vs_lua_error(L, "VEHSIM_WORKERS = '%s': give 1..%d worker threads, or 0 for one per "
-                     "processor (refused, not clamped)", shown, VS_POOL_MAX_WORKERS);
-    }
-    return (int)n;
+    int n;
+    vs_error err;
+    if (vs_pool_workers_parse("VEHSIM_WORKERS", getenv("VEHSIM_WORKERS"), &n, &err) != VS_OK)
+        vs_lua_raise(L, &err);
+    return n;
 }
 
 /* The process's pool, created on first use with VEHSIM_WORKERS threads

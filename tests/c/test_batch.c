@@ -1,7 +1,8 @@
 /* test_batch.c — vs_simulate_many (batch.h): the runs of a batch are
  * bit-identical to vs_simulate called job after job, on no pool and on
  * pools of 1..4 workers; a failing job gets its own error and does not
- * touch the others; a stop request ends the batch with "interrupted". */
+ * touch the others; a stop request ends the batch with "interrupted"; the
+ * VEHSIM_WORKERS setting is read as the vehsim program reads it. */
 #include "batch.h"
 #include "check.h"
 #include "interrupt.h"
@@ -145,8 +146,27 @@ static void test_interrupted(void)
     vs_route_free(road);
 }
 
+/* VEHSIM_WORKERS as the vehsim program reads it, for C programs too */
+static void test_workers_setting(void)
+{
+    int n = -1;
+    vs_error err;
+    CHECK(vs_pool_workers_parse("VEHSIM_WORKERS", NULL, &n, &err) == VS_OK && n == 0);
+    CHECK(vs_pool_workers_parse("VEHSIM_WORKERS", "", &n, &err) == VS_OK && n == 0);
+    CHECK(vs_pool_workers_parse("VEHSIM_WORKERS", "3", &n, &err) == VS_OK && n == 3);
+    CHECK(vs_pool_workers_parse("VEHSIM_WORKERS", "1024", &n, &err) == VS_OK && n == 1024);
+    const char *bad[] = {"1025", "-1", "2x", " ", "x", "99999999999999999999"};
+    for (size_t i = 0; i < sizeof bad / sizeof *bad; i++) {
+        CHECK(vs_pool_workers_parse("VEHSIM_WORKERS", bad[i], &n, &err) == VS_ERR_INPUT);
+        char want[96];
+        snprintf(want, sizeof want, "VEHSIM_WORKERS = '%s': give 1..1024", bad[i]);
+        CHECK(strstr(err.message, want) == err.message);
+    }
+}
+
 int main(void)
 {
+    test_workers_setting();
     test_bit_identical_to_sequential();
     test_per_job_errors();
     test_interrupted();

@@ -49,6 +49,11 @@ check "three speeds: three means" [ "$(grep -c '^mean of the four' <<<"$many")" 
 block30=$(awk '/ at 30 km\/h: /{p=1} p&&/^$/{exit} p' <<<"$many")
 check "the batch's 30 km/h run prints what the single run does" [ "$block30" = "$out" ]
 check "the three speeds' means differ" [ "$(grep '^mean of the four' <<<"$many" | sort -u | wc -l)" -eq 3 ]
+one=$(VEHSIM_WORKERS=1 "$tmp/simulate_vdv" "$DATA/vehicles/demo4x4.lua" "$DATA/data/roads/belgian_block.crg" 20 30 45 2>&1)
+check "the same batch on one worker (VEHSIM_WORKERS=1) prints the same" [ "$one" = "$many" ]
+err=$(VEHSIM_WORKERS=lots "$tmp/simulate_vdv" "$DATA/vehicles/demo4x4.lua" "$DATA/data/roads/belgian_block.crg" 2>&1); rc=$?
+check "VEHSIM_WORKERS=lots: status 1" [ $rc -eq 1 ]
+check "VEHSIM_WORKERS=lots: refused with the value ($err)" contains "$err" "VEHSIM_WORKERS = 'lots'"
 err=$("$tmp/simulate_vdv" "$DATA/vehicles/demo4x4.lua" "$DATA/data/roads/belgian_block.crg" 30 fast 2>&1); rc=$?
 check "a speed that is not a number: status 2 ($err)" [ $rc -eq 2 ]
 
