@@ -43,21 +43,27 @@ static int same_run(const vs_run *a, const vs_run *b)
     return 1;
 }
 
-static vs_route *step_road(void)
+/* The jobs over a step road (the jobs point into v: a fixture stays put). */
+typedef struct {
+    vs_vehicle v[2];
+    vs_route *road;
+    vs_sim_job jobs[N_JOBS];
+} fixture;
+
+static void fixture_init(fixture *f)
 {
     double x[] = {0, 10, 10.2, 60}, y[] = {0, 0, 0.05, 0.05};
-    vs_route *r = NULL;
     vs_error err;
-    CHECK(vs_route_new(x, y, 4, VS_ROUTE_NUDGE, "step", &r, &err) == VS_OK);
-    return r;
+    f->road = NULL;
+    CHECK(vs_route_new(x, y, 4, VS_ROUTE_NUDGE, "step", &f->road, &err) == VS_OK);
+    make_jobs(f->v, f->road, f->jobs);
 }
 
 static void test_bit_identical_to_sequential(void)
 {
-    vs_vehicle v[2];
-    vs_route *road = step_road();
-    vs_sim_job jobs[N_JOBS];
-    make_jobs(v, road, jobs);
+    fixture f;
+    fixture_init(&f);
+    vs_sim_job *jobs = f.jobs;
     vs_run *seq[N_JOBS];
     vs_error err;
     for (int i = 0; i < N_JOBS; i++)
@@ -79,17 +85,16 @@ static void test_bit_identical_to_sequential(void)
     }
     for (int i = 0; i < N_JOBS; i++)
         vs_run_free(seq[i]);
-    vs_route_free(road);
+    vs_route_free(f.road);
 }
 
 /* Job 3 refused (dt = -1): it has its own error, exactly the one
  * vs_simulate gives alone, and the other jobs their runs. */
 static void test_per_job_errors(void)
 {
-    vs_vehicle v[2];
-    vs_route *road = step_road();
-    vs_sim_job jobs[N_JOBS];
-    make_jobs(v, road, jobs);
+    fixture f;
+    fixture_init(&f);
+    vs_sim_job *jobs = f.jobs;
     jobs[2].options.dt = -1;
     vs_run *ok4 = NULL;
     vs_error err;
@@ -121,15 +126,14 @@ static void test_per_job_errors(void)
     CHECK(vs_simulate_many(NULL, 0, pool, NULL, &err) == VS_OK);
     CHECK(vs_simulate_many(jobs, -1, pool, res, &err) == VS_ERR_INPUT);
     vs_pool_free(pool);
-    vs_route_free(road);
+    vs_route_free(f.road);
 }
 
 static void test_interrupted(void)
 {
-    vs_vehicle v[2];
-    vs_route *road = step_road();
-    vs_sim_job jobs[N_JOBS];
-    make_jobs(v, road, jobs);
+    fixture f;
+    fixture_init(&f);
+    vs_sim_job *jobs = f.jobs;
     vs_pool *pool = vs_pool_new(2);
     vs_sim_result res[N_JOBS];
     vs_error err;
@@ -143,7 +147,7 @@ static void test_interrupted(void)
     CHECK(strstr(err.message, "interrupted") != NULL);
     vs_sim_results_free(res, N_JOBS);
     vs_pool_free(pool);
-    vs_route_free(road);
+    vs_route_free(f.road);
 }
 
 /* VEHSIM_WORKERS as the vehsim program reads it, for C programs too */
