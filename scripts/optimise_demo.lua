@@ -62,6 +62,7 @@ local function run_study(key)
   local best = vs.optimise {
     vehicle = vehicle, scenarios = { scenario }, variables = s.variables, criteria = criteria,
     constraints = s.constraints, method = method, output = dir,
+    resume = true, -- run again unchanged: answered from the checkpoint
   }
   wall = vs.wall_clock() - wall
   local steps = #best.result.history
