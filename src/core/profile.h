@@ -2,7 +2,8 @@
  *
  * The common currency between everything that makes a road (file readers, the
  * OpenCRG reader, the generators) and the spline that a simulation queries
- * (route.h). A profile owns its two arrays; free it with vs_profile_free. */
+ * (route.h). A profile owns its two arrays; free it with vs_profile_free.
+ * Text road files are read into one here (vs_profile_read_text). */
 #ifndef VS_PROFILE_H
 #define VS_PROFILE_H
 
@@ -22,5 +23,15 @@ vs_status vs_profile_alloc(vs_profile *p, size_t n, vs_error *err);
 
 /* Release the arrays and zero the struct (safe on an empty profile). */
 void vs_profile_free(vs_profile *p);
+
+/* Read a free-format text file: one point a line, "x y" or "x,y" (any mix of
+ * blanks, tabs and one comma), '#' starts a comment, blank lines ignored.
+ * Anything else is an error naming the file and line. (Defined in route.c,
+ * beside the spline its points become.) */
+vs_status vs_profile_read_text(const char *path, vs_profile *out, vs_error *err);
+
+/* The same parser over a buffer in memory; `name` is used in messages. */
+vs_status vs_profile_parse_text(const char *buf, size_t len, const char *name,
+                                vs_profile *out, vs_error *err);
 
 #endif
