@@ -84,6 +84,14 @@ int vs_charac_is_zero(const vs_charac *ch)
     return 1;
 }
 
+int vs_charac_equal(const vs_charac *a, const vs_charac *b)
+{
+    for (int i = 0; i < 6; i++)
+        if (a->x[i] != b->x[i] || a->c[i] != b->c[i])
+            return 0;
+    return 1;
+}
+
 vs_status vs_charac_scale(vs_charac *out, const vs_charac *in, const double fx[6],
                           const double fc[6], const char *what, vs_error *err)
 {

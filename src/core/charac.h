@@ -36,6 +36,9 @@ void vs_charac_zero(vs_charac *ch);
 /* True when every slope is zero. */
 int vs_charac_is_zero(const vs_charac *ch);
 
+/* True when the two have the same abscissas and slopes (compared with ==). */
+int vs_charac_equal(const vs_charac *a, const vs_charac *b);
+
 /* Multiply x[i] by fx[i] and c[i] by fc[i] (either array may be NULL for "all
  * ones"), then validate as vs_charac_init does: a scaling that puts the
  * abscissas out of order is an error, never a silent clamp. */

@@ -5,7 +5,9 @@
  * applied to a copy, and nothing is shared. Every field is SI and named as in
  * docs/theory/model.md and the vehicle file of docs/vehicles.md. Parameters are also
  * reachable by path ("axle2.damper.c3") and by the thesis's legacy numbers
- * 1-255 (docs/legacy-numbers.md) through vs_vehicle_param_*. */
+ * 1-255 (docs/legacy-numbers.md) through vs_vehicle_param_*. The fields
+ * themselves — paths, units, legacy numbers, defaults, rules — are one table,
+ * vs_vehicle_fields in vehicle_schema.h, which everything that lists them reads. */
 #ifndef VS_VEHICLE_H
 #define VS_VEHICLE_H
 
@@ -69,6 +71,11 @@ typedef struct vs_vehicle {
  * the field by its path ("axle2.tyre.radius = -0.6 must be > 0"). */
 vs_status vs_vehicle_validate(const vs_vehicle *v, vs_error *err);
 
+/* Field by field, every field of vs_vehicle_fields (not memcmp of the
+ * struct: padding, unused axles and points may differ). Numbers compare
+ * with ==, names as strings. */
+int vs_vehicle_equal(const vs_vehicle *a, const vs_vehicle *b);
+
 /* d_i^w: distance of wheel i (0-based) ahead of the CG (docs/theory/model.md 2.10-2.13). */
 double vs_vehicle_wheel_ahead(const vs_vehicle *v, int i);
 
@@ -84,8 +91,8 @@ typedef enum vs_param_kind {
 
 typedef struct vs_param {
     int axle;    /* 0-based axle, or -1 for a body parameter */
-    int field;   /* internal field code (vehicle.c)           */
-    int index;   /* 0..5 for characteristic x/c entries        */
+    int field;   /* row of vs_vehicle_fields (vehicle_schema.h) */
+    int index;   /* 0..5 for characteristic x/c entries; the point of a point field */
     vs_param_kind kind;
 } vs_param;
 

@@ -173,11 +173,7 @@ static int charac_tostring(lua_State *L)
 
 static int charac_eq(lua_State *L)
 {
-    const vs_charac *a = vs_lua_check_charac(L, 1), *b = vs_lua_check_charac(L, 2);
-    int same = 1;
-    for (int i = 0; i < 6; i++)
-        same = same && a->x[i] == b->x[i] && a->c[i] == b->c[i];
-    lua_pushboolean(L, same);
+    lua_pushboolean(L, vs_charac_equal(vs_lua_check_charac(L, 1), vs_lua_check_charac(L, 2)));
     return 1;
 }
 
