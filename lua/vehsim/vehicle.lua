@@ -43,6 +43,31 @@ local C = core.vehicle
 
 local M = {}
 
+-- The field table of the core (vehicle_schema.c): every list of fields below is
+-- read from it — allowed keys, defaults, units, proxies, parameter paths.
+M.fields = C.fields
+
+-- keys[scope][group] = { key = true }: the keys allowed in the table at `group`
+-- ("" the axle table itself, "spring", "tyre.stiffness") of a scope; a group
+-- holding a characteristic (x, c) also takes `characteristic`.
+local KEYS = { vehicle = {}, axle = {}, point = {} }
+local FIELD = {} -- "axle*.spring.ratio" and "spring.ratio" (below its scope) -> the row
+for _, f in ipairs(M.fields) do
+  FIELD[f.path] = f
+  if f.scope == "axle" then FIELD[f.field] = f end
+  local group = ""
+  for key in f.field:gmatch "[^.]+" do
+    local keys = KEYS[f.scope][group] or {}
+    KEYS[f.scope][group] = keys
+    keys[key] = true
+    group = group == "" and key or group .. "." .. key
+  end
+  if f.kind == "six" then KEYS[f.scope][f.field:match "^(.*)%."].characteristic = true end
+end
+KEYS.vehicle[""].points, KEYS.vehicle[""].axles = true, true
+
+local function default_of(field) return FIELD[field].default end
+
 -- ---- messages ----------------------------------------------------------------------
 
 -- an error at the user's line (past the frames of lua/vehsim)
@@ -138,8 +163,8 @@ local function number(t, key, path, default)
   return x
 end
 
-local function count(t, key, path)
-  local x = number(t, key, path, 1)
+local function count(t, key, path, default)
+  local x = number(t, key, path, default)
   if not (x >= 1 and x <= 1e6 and x == math.floor(x)) then
     fail("%s = %s must be a positive integer", join(path, key), tostring(x))
   end
@@ -177,7 +202,7 @@ local function xc_of(t, path)
   return six(t, "x", path), six(t, "c", path)
 end
 
-local CHARAC_FIELDS = { x = true, c = true, characteristic = true }
+local CHARAC_FIELDS = KEYS.axle["tyre.stiffness"]
 
 -- tyre.stiffness / tyre.damping: a characteristic object or { x, c }
 local function charac(value, path, required)
@@ -191,42 +216,40 @@ local function charac(value, path, required)
   return { x = x, c = c }
 end
 
-local ELEMENT_FIELDS = { ratio = true, count = true, initial = true, x = true, c = true,
-                         characteristic = true }
-local DAMPER_FIELDS = { ratio = true, count = true, x = true, c = true, characteristic = true }
 
--- a spring, damper or bump stop
-local function element(value, path, has_initial, required)
-  local e = { ratio = 1, count = 1, initial = has_initial and 0 or nil }
+-- a spring, damper or bump stop: `key` its table in the axle ("damper")
+local function element(value, path, key, required)
+  local has_initial = KEYS.axle[key].initial
+  local e = { ratio = default_of(key .. ".ratio"), count = default_of(key .. ".count"),
+              initial = has_initial and default_of(key .. ".initial") or nil }
   if value == nil then
     if required then fail("%s: missing (required)", path) end
     e.x, e.c = ZERO.x, ZERO.c
   elseif is_characteristic(value) then
     e.x, e.c = value.x, value.c
   else
-    check_fields(want_table(value, path), path, has_initial and ELEMENT_FIELDS or DAMPER_FIELDS)
-    e.ratio = number(value, "ratio", path, 1)
-    e.count = count(value, "count", path)
-    if has_initial then e.initial = number(value, "initial", path, 0) end
+    check_fields(want_table(value, path), path, KEYS.axle[key])
+    e.ratio = number(value, "ratio", path, e.ratio)
+    e.count = count(value, "count", path, e.count)
+    if has_initial then e.initial = number(value, "initial", path, e.initial) end
     e.x, e.c = xc_of(value, path)
   end
   return e
 end
 
-local TYRE_FIELDS = { radius = true, initial = true, count = true, stiffness = true, damping = true }
+local TYRE_FIELDS = KEYS.axle.tyre
 
 local function tyre(value, path)
   if value == nil then fail("%s: missing (required)", path) end
   check_fields(want_table(value, path), path, TYRE_FIELDS)
   return { radius = number(value, "radius", path), initial = number(value, "initial", path),
-           count = count(value, "count", path),
-           stiffness = charac(value.stiffness, path .. ".stiffness", true),
-           damping = charac(value.damping, path .. ".damping", false) }
+           count = count(value, "count", path, default_of "tyre.count"),
+           stiffness = charac(value.stiffness, path .. ".stiffness", FIELD["tyre.stiffness.c"].required),
+           damping = charac(value.damping, path .. ".damping", FIELD["tyre.damping.c"].required) }
 end
 
-local AXLE_FIELDS = { unsprung_mass = true, spacing = true, arm = true, spring = true,
-                      damper = true, bumpstop = true, tyre = true }
-local ARM_FIELDS = { d = true, e = true }
+local AXLE_FIELDS = KEYS.axle[""]
+local ARM_FIELDS = KEYS.axle.arm
 
 local function axle(t, i)
   local path = "axle" .. i
@@ -246,14 +269,14 @@ local function axle(t, i)
   local arm = want_table(t.arm, path .. ".arm")
   check_fields(arm, path .. ".arm", ARM_FIELDS)
   a.arm = { d = number(arm, "d", path .. ".arm"), e = number(arm, "e", path .. ".arm") }
-  a.spring = element(t.spring, path .. ".spring", true, true)
-  a.damper = element(t.damper, path .. ".damper", false, false)
-  a.bumpstop = element(t.bumpstop, path .. ".bumpstop", true, false)
+  a.spring = element(t.spring, path .. ".spring", "spring", true)
+  a.damper = element(t.damper, path .. ".damper", "damper", false)
+  a.bumpstop = element(t.bumpstop, path .. ".bumpstop", "bumpstop", false)
   a.tyre = tyre(t.tyre, path .. ".tyre")
   return a
 end
 
-local POINT_FIELDS = { name = true, x = true, h = true }
+local POINT_FIELDS = KEYS.point[""]
 
 local function point(t, i)
   local path = string.format("points[%d]", i)
@@ -278,15 +301,15 @@ local function list(t, path)
   return t
 end
 
-local VEHICLE_FIELDS = { name = true, body = true, points = true, axles = true }
-local BODY_FIELDS = { mass = true, pitch_inertia = true, cg = true }
-local CG_FIELDS = { x = true, h = true }
+local VEHICLE_FIELDS = KEYS.vehicle[""]
+local BODY_FIELDS = KEYS.vehicle.body
+local CG_FIELDS = KEYS.vehicle["body.cg"]
 
 -- Check names and types, fill in the defaults: the canonical table l_vehicle.c reads.
 local function normalize(t)
   if type(t) ~= "table" then fail("vehicle: expected a table, got %s", type_name(t)) end
   check_fields(t, "", VEHICLE_FIELDS)
-  local name = t.name == nil and "unnamed" or t.name
+  local name = t.name == nil and default_of "name" or t.name
   if type(name) ~= "string" then fail("name: expected a string, got %s", type_name(name)) end
   if t.body == nil then fail("body: missing (required: body = { mass, pitch_inertia, cg })") end
   local body = want_table(t.body, "body")
@@ -342,20 +365,21 @@ end
 -- ---- property proxies -------------------------------------------------------------
 
 -- Field kinds: "param" (a number of the registry), "array" (x or c: six of them),
--- "charac" (a characteristic object), "string", or a nested spec (a table).
-local CHARAC = { x = "array", c = "array", characteristic = "charac" }
-local ELEMENT = { ratio = "param", count = "param", initial = "param", x = "array",
-                  c = "array", characteristic = "charac" }
-local DAMPER = { ratio = "param", count = "param", x = "array", c = "array",
-                 characteristic = "charac" }
-local SPEC = {
-  body = { mass = "param", pitch_inertia = "param", cg = { x = "param", h = "param" } },
-  axle = { unsprung_mass = "param", spacing = "param", arm = { d = "param", e = "param" },
-           spring = ELEMENT, damper = DAMPER, bumpstop = ELEMENT,
-           tyre = { radius = "param", initial = "param", count = "param",
-                    stiffness = CHARAC, damping = CHARAC } },
-  point = { name = "string", x = "param", h = "param" },
-}
+-- "charac" (a characteristic object), "string", or a nested spec (a table), built
+-- from the field table: SPEC.vehicle.body, SPEC.axle, SPEC.point.
+local KIND = { real = "param", count = "param", six = "array", text = "string" }
+local SPEC = { vehicle = {}, axle = {}, point = {} }
+for _, f in ipairs(M.fields) do
+  local node, keys = SPEC[f.scope], {}
+  for key in f.field:gmatch "[^.]+" do keys[#keys + 1] = key end
+  for i = 1, #keys - 1 do
+    node[keys[i]] = node[keys[i]] or {}
+    node = node[keys[i]]
+  end
+  node[keys[#keys]] = KIND[f.kind]
+  if f.kind == "six" then node.characteristic = "charac" end
+end
+SPEC.body = SPEC.vehicle.body
 
 local function at(t, keys) -- t[keys[1]][keys[2]]...
   for _, k in ipairs(keys) do t = t[k] end
@@ -479,7 +503,7 @@ local function list_proxy(v, key, what)
   })
 end
 
-local ROOT = { name = "string", body = SPEC.body, axles = "axles", points = "points" }
+local ROOT = { name = SPEC.vehicle.name, body = SPEC.body, axles = "axles", points = "points" }
 
 local mt = C.metatable
 local methods = mt.methods
@@ -502,28 +526,29 @@ end
 
 -- ---- parameters ----------------------------------------------------------------------
 
--- every registry path of v, in the order of the vehicle file
+-- every registry path of v, in the order of the field table (that of the vehicle file)
 local function parameter_paths(v)
-  local paths = { "body.mass", "body.pitch_inertia", "body.cg.x", "body.cg.h" }
-  local function add(p) paths[#paths + 1] = p end
-  for i = 1, v:n_axles() do
-    local a = "axle" .. i .. "."
-    add(a .. "unsprung_mass")
-    if i > 1 then add(a .. "spacing") end
-    add(a .. "arm.d"); add(a .. "arm.e")
-    for _, e in ipairs { "spring", "damper", "bumpstop" } do
-      add(a .. e .. ".ratio"); add(a .. e .. ".count")
-      if e ~= "damper" then add(a .. e .. ".initial") end
-      for _, xc in ipairs { "x", "c" } do for j = 1, 6 do add(a .. e .. "." .. xc .. j) end end
-    end
-    add(a .. "tyre.radius"); add(a .. "tyre.initial"); add(a .. "tyre.count")
-    for _, ch in ipairs { "stiffness", "damping" } do
-      for _, xc in ipairs { "x", "c" } do for j = 1, 6 do add(a .. "tyre." .. ch .. "." .. xc .. j) end end
+  local paths = {}
+  local function add(prefix, f)
+    if f.kind == "six" then
+      for j = 1, 6 do paths[#paths + 1] = prefix .. f.field .. j end
+    elseif f.kind ~= "text" then
+      paths[#paths + 1] = prefix .. f.field
     end
   end
-  for _, p in ipairs(v:table().points or {}) do
-    add("points." .. p.name .. ".x"); add("points." .. p.name .. ".h")
+  local function each(scope, prefixes)
+    for _, prefix in ipairs(prefixes) do
+      for _, f in ipairs(M.fields) do
+        if f.scope == scope and (f.first_axle or 1) <= prefix.axle then add(prefix.text, f) end
+      end
+    end
   end
+  each("vehicle", { { text = "", axle = 1 } })
+  local axles, points = {}, {}
+  for i = 1, v:n_axles() do axles[i] = { text = "axle" .. i .. ".", axle = i } end
+  for i, p in ipairs(v:table().points or {}) do points[i] = { text = "points." .. p.name .. ".", axle = 1 } end
+  each("axle", axles)
+  each("point", points)
   return paths
 end
 
@@ -562,17 +587,18 @@ function serialize(value) -- the local declared above
   return "{ " .. table.concat(parts, ", ") .. " }"
 end
 
-local UNITS = { spring = { "m", "N/m" }, damper = { "m/s", "N·s/m" }, bumpstop = { "m", "N/m" },
-                stiffness = { "m", "N/m" }, damping = { "m/s", "N·s/m" } }
+-- the units of x and c of a characteristic ("spring", "tyre.stiffness")
+local function units(group) return FIELD[group .. ".x"].unit, FIELD[group .. ".c"].unit end
 
 local function vehicle_file(v)
   local t = v:table()
   local out = {}
   local function line(indent, fmt, ...) out[#out + 1] = string.rep("  ", indent) .. string.format(fmt, ...) end
   local n = format_number
-  local function xc(indent, c, kind)
-    line(indent, "x = %s,  -- %s", serialize(c.x), UNITS[kind][1])
-    line(indent, "c = %s,  -- %s", serialize(c.c), UNITS[kind][2])
+  local function xc(indent, c, group)
+    local ux, uc = units(group)
+    line(indent, "x = %s,  -- %s", serialize(c.x), ux)
+    line(indent, "c = %s,  -- %s", serialize(c.c), uc)
   end
   local function element(key, e)
     if not e then return end
@@ -615,7 +641,7 @@ local function vehicle_file(v)
     for _, key in ipairs { "stiffness", "damping" } do
       if a.tyre[key] then
         line(4, "%s = {", key)
-        xc(5, a.tyre[key], key)
+        xc(5, a.tyre[key], "tyre." .. key)
         line(4, "},")
       end
     end
@@ -668,7 +694,8 @@ local function describe_element(key, e)
   if not e or is_zero(e.c) then return label .. "absent" end
   local s = string.format("%s%d × ratio %s", label, e.count, g(e.ratio))
   if e.initial then s = s .. string.format(", initial %s m", g(e.initial)) end
-  return s .. string.format(", x %s..%s %s, %s", g(e.x[1]), g(e.x[6]), UNITS[key][1], slopes(e.c, UNITS[key][2]))
+  local ux, uc = units(key)
+  return s .. string.format(", x %s..%s %s, %s", g(e.x[1]), g(e.x[6]), ux, slopes(e.c, uc))
 end
 
 mt.__tostring = function(v)
@@ -694,8 +721,8 @@ mt.__tostring = function(v)
     line("%s", describe_element("bumpstop", a.bumpstop))
     local ty = a.tyre
     line("    tyre      %d × radius %s m, initial %s m, stiffness %s, damping %s", ty.count,
-         g(ty.radius), g(ty.initial), slopes(ty.stiffness.c, "N/m"),
-         ty.damping and slopes(ty.damping.c, "N·s/m") or "absent")
+         g(ty.radius), g(ty.initial), slopes(ty.stiffness.c, FIELD["tyre.stiffness.c"].unit),
+         ty.damping and slopes(ty.damping.c, FIELD["tyre.damping.c"].unit) or "absent")
   end
   local points = {}
   for _, p in ipairs(t.points or {}) do

@@ -32,7 +32,7 @@
 
 const vs_field vs_vehicle_fields[] = {
     {"name", VS_SCOPE_VEHICLE, VS_FIELD_TEXT, offsetof(vs_vehicle, name), 0, 0, 0, 0, "unnamed", 1,
-     VS_RULE_NONE, "", "shown in reports and plots; picks the outline vehicles/<name>.geo.lua"},
+     VS_RULE_NONE, "", "shown in reports and plots; picks the outline vehicles/NAME.geo.lua"},
     VEHICLE("body.mass", mass, 1, VS_RULE_POSITIVE, "kg", "sprung mass m1"),
     VEHICLE("body.pitch_inertia", pitch_inertia, 2, VS_RULE_POSITIVE, "kg·m²", "pitch moment of inertia about the CG"),
     VEHICLE("body.cg.x", cg_x, 3, VS_RULE_FINITE, "m", "CG distance behind the front axle, L"),

@@ -4,7 +4,8 @@
  * The user-facing constructor, vehicle files and the property proxies are in
  * lua/vehsim/vehicle.lua, which checks field names and types, fills in the
  * defaults and hands this file a *canonical* vehicle-file table (every field
- * present, characteristics as x/c arrays). Here that table becomes the struct,
+ * present, characteristics as x/c arrays). Here that table becomes the struct
+ * and the struct a table again, both by walking the core's field table,
  * the core validates it (vs_vehicle_validate) and parameters are read and
  * written through the core's registry (paths and legacy numbers).
  *
@@ -12,12 +13,14 @@
  *   core.vehicle.assign(v, w)       copy w's data into v (an atomic edit)
  *   core.vehicle.raise(message)     error at the user's line (for vehicle.lua)
  *   core.vehicle.metatable          so that vehicle.lua can add properties
+ *   core.vehicle.fields             the field table (vehicle_schema.h) as Lua data
  *   v:get(path | number), v:set(path | number, value), v:legacy(path) -> n | nil,
  *   v:path(number), v:copy(), v:table(), v:weight(), v:n_axles(),
  *   v:wheel_positions(), v == w */
 #include <math.h>
 #include <string.h>
 
+#include "vehicle_schema.h"
 #include "vs_lua.h"
 
 vs_vehicle *vs_lua_check_vehicle(lua_State *L, int index)
@@ -91,7 +94,7 @@ static vs_status read_string(lua_State *L, int t, const char *key, char *out, si
     return VS_OK;
 }
 
-/* Push field `key` of table t, which must be a table; returns its index. */
+/* Push field `key` of table t, which must be a table. */
 static vs_status open_table(lua_State *L, int t, const char *key, const char *path, vs_error *err)
 {
     int type = lua_getfield(L, t, key);
@@ -103,87 +106,109 @@ static vs_status open_table(lua_State *L, int t, const char *key, const char *pa
     return VS_OK;
 }
 
-/* Field `key` of table t: { x = {6}, c = {6} } -> a validated characteristic. */
-static vs_status read_charac(lua_State *L, int t, const char *key, vs_charac *ch,
-                             const char *path, vs_error *err)
+/* Field `key` of table t: a table of 6 numbers. */
+static vs_status read_six(lua_State *L, int t, const char *key, double out[6], const char *path,
+                          vs_error *err)
 {
-    char sub[96];
-    snprintf(sub, sizeof sub, "%s%s.", path, key);
-    vs_status s = open_table(L, t, key, path, err);
-    if (s != VS_OK)
-        return s;
-    double xc[2][6];
-    for (int k = 0; k < 2 && s == VS_OK; k++) {
-        const char *name = k == 0 ? "x" : "c";
-        int type = lua_getfield(L, -1, name);
-        if (type != LUA_TTABLE || lua_rawlen(L, -1) != 6)
-            s = vs_error_set(err, VS_ERR_INPUT, "%s%s: expected a table of 6 numbers", sub, name);
-        for (int i = 0; i < 6 && s == VS_OK; i++) {
-            int isnum;
-            lua_rawgeti(L, -1, i + 1);
-            xc[k][i] = lua_tonumberx(L, -1, &isnum);
-            if (lua_type(L, -1) != LUA_TNUMBER)
-                s = vs_error_set(err, VS_ERR_INPUT, "%s%s[%d]: expected a number", sub, name, i + 1);
-            lua_pop(L, 1);
-        }
+    vs_status s = VS_OK;
+    int type = lua_getfield(L, t, key);
+    if (type != LUA_TTABLE || lua_rawlen(L, -1) != 6)
+        s = vs_error_set(err, VS_ERR_INPUT, "%s%s: expected a table of 6 numbers", path, key);
+    for (int i = 0; i < 6 && s == VS_OK; i++) {
+        int isnum;
+        lua_rawgeti(L, -1, i + 1);
+        out[i] = lua_tonumberx(L, -1, &isnum);
+        if (lua_type(L, -1) != LUA_TNUMBER)
+            s = vs_error_set(err, VS_ERR_INPUT, "%s%s[%d]: expected a number", path, key, i + 1);
         lua_pop(L, 1);
     }
-    lua_pop(L, 1);
-    if (s != VS_OK)
-        return s;
-    snprintf(sub, sizeof sub, "%s%s", path, key); /* "axle2.damper" */
-    return vs_charac_init(ch, xc[0], xc[1], sub, err);
-}
-
-/* A spring, damper or bump stop: { ratio, count, [initial,] x, c }. */
-static vs_status read_element(lua_State *L, int t, const char *key, vs_element *e,
-                              int has_initial, const char *path, vs_error *err)
-{
-    char sub[96];
-    snprintf(sub, sizeof sub, "%s%s.", path, key);
-    vs_status s = open_table(L, t, key, path, err);
-    if (s != VS_OK)
-        return s;
-    int et = lua_gettop(L);
-    e->initial = 0;
-    if ((s = read_number(L, et, "ratio", &e->ratio, sub, err)) == VS_OK &&
-        (s = read_count(L, et, "count", &e->count, sub, err)) == VS_OK &&
-        (!has_initial || (s = read_number(L, et, "initial", &e->initial, sub, err)) == VS_OK))
-        s = read_charac(L, t, key, &e->ch, path, err); /* x, c of the element table */
     lua_pop(L, 1);
     return s;
 }
 
-static vs_status read_axle(lua_State *L, int t, int i, vs_axle *a, vs_error *err)
+/* One row of the field table from the table at t, whose path is `prefix`
+ * ("axle2."): "tyre.stiffness.x" opens t.tyre, then .stiffness, reads .x. The
+ * c of a characteristic completes it: its break-point forces are computed. */
+static vs_status read_field(lua_State *L, int t, const vs_field *f, const char *prefix,
+                            vs_vehicle *v, int axle, int point, vs_error *err)
 {
-    char path[32];
-    snprintf(path, sizeof path, "axle%d.", i + 1);
-    vs_status s;
-    if ((s = read_number(L, t, "unsprung_mass", &a->unsprung_mass, path, err)) != VS_OK)
+    char path[96], key[32];
+    vs_status s = VS_OK;
+    int top = lua_gettop(L), at = t;
+    const char *rest = f->path, *dot;
+    snprintf(path, sizeof path, "%s", prefix);
+    while (s == VS_OK && (dot = strchr(rest, '.')) != NULL) {
+        snprintf(key, sizeof key, "%.*s", (int)(dot - rest), rest);
+        if ((s = open_table(L, at, key, path, err)) == VS_OK) {
+            at = lua_gettop(L);
+            snprintf(path + strlen(path), sizeof path - strlen(path), "%s.", key);
+            rest = dot + 1;
+        }
+    }
+    void *out = vs_field_at(v, f, axle, point);
+    if (s == VS_OK) {
+        switch (f->kind) {
+        case VS_FIELD_REAL: s = read_number(L, at, rest, out, path, err); break;
+        case VS_FIELD_COUNT: s = read_count(L, at, rest, out, path, err); break;
+        case VS_FIELD_TEXT: s = read_string(L, at, rest, out, VS_NAME_MAX, path, err); break;
+        case VS_FIELD_SIX: s = read_six(L, at, rest, out, path, err); break;
+        }
+    }
+    lua_settop(L, top);
+    if (s == VS_OK && f->kind == VS_FIELD_SIX && f->offset == f->charac + offsetof(vs_charac, c)) {
+        vs_charac *ch = (vs_charac *)((char *)out - offsetof(vs_charac, c));
+        path[strlen(path) - 1] = '\0'; /* "axle2.damper" */
+        s = vs_charac_init(ch, ch->x, ch->c, path, err);
+    }
+    return s;
+}
+
+/* Every row of `scope` (that this axle has) from the table at t. */
+static vs_status read_scope(lua_State *L, int t, vs_field_scope scope, const char *prefix,
+                            vs_vehicle *v, int axle, int point, vs_error *err)
+{
+    for (int i = 0; i < vs_vehicle_n_fields; i++) {
+        const vs_field *f = &vs_vehicle_fields[i];
+        if (f->scope != scope || (scope == VS_SCOPE_AXLE && axle + 1 < f->first_axle))
+            continue;
+        vs_status s = read_field(L, t, f, prefix, v, axle, point, err);
+        if (s != VS_OK)
+            return s;
+    }
+    return VS_OK;
+}
+
+/* The list `key` of table t (axles, points) with at most `max` entries, each
+ * read by read_scope; leaves nothing on the stack. */
+static vs_status read_list(lua_State *L, int t, const char *key, vs_field_scope scope,
+                           vs_vehicle *v, int *count, int min, int max, vs_error *err)
+{
+    vs_status s = open_table(L, t, key, "", err);
+    if (s != VS_OK)
         return s;
-    a->spacing = 0;
-    if (i > 0 && (s = read_number(L, t, "spacing", &a->spacing, path, err)) != VS_OK)
-        return s;
-    if ((s = open_table(L, t, "arm", path, err)) != VS_OK)
-        return s;
-    char sub[48];
-    snprintf(sub, sizeof sub, "%sarm.", path);
-    if ((s = read_number(L, -1, "d", &a->arm_d, sub, err)) == VS_OK)
-        s = read_number(L, -1, "e", &a->arm_e, sub, err);
-    lua_pop(L, 1);
-    if (s != VS_OK ||
-        (s = read_element(L, t, "spring", &a->spring, 1, path, err)) != VS_OK ||
-        (s = read_element(L, t, "damper", &a->damper, 0, path, err)) != VS_OK ||
-        (s = read_element(L, t, "bumpstop", &a->bumpstop, 1, path, err)) != VS_OK ||
-        (s = open_table(L, t, "tyre", path, err)) != VS_OK)
-        return s;
-    int tt = lua_gettop(L);
-    snprintf(sub, sizeof sub, "%styre.", path);
-    if ((s = read_number(L, tt, "radius", &a->tyre.radius, sub, err)) == VS_OK &&
-        (s = read_number(L, tt, "initial", &a->tyre.initial, sub, err)) == VS_OK &&
-        (s = read_count(L, tt, "count", &a->tyre.count, sub, err)) == VS_OK &&
-        (s = read_charac(L, tt, "stiffness", &a->tyre.stiffness, sub, err)) == VS_OK)
-        s = read_charac(L, tt, "damping", &a->tyre.damping, sub, err);
+    int n = (int)lua_rawlen(L, -1);
+    if (n < min || n > max) {
+        lua_pop(L, 1);
+        if (scope == VS_SCOPE_AXLE)
+            return vs_error_set(err, VS_ERR_INPUT, "axles: %d axles, a vehicle has %d to %d", n,
+                                min, max);
+        return vs_error_set(err, VS_ERR_INPUT, "points: %d measuring points, at most %d", n, max);
+    }
+    *count = n;
+    for (int i = 0; i < n && s == VS_OK; i++) {
+        char prefix[32];
+        if (scope == VS_SCOPE_AXLE)
+            snprintf(prefix, sizeof prefix, "axle%d", i + 1);
+        else
+            snprintf(prefix, sizeof prefix, "points[%d]", i + 1);
+        if (lua_rawgeti(L, -1, i + 1) != LUA_TTABLE) {
+            s = vs_error_set(err, VS_ERR_INPUT, "%s: expected a table", prefix);
+        } else {
+            strcat(prefix, ".");
+            s = read_scope(L, lua_gettop(L), scope, prefix, v, i, i, err);
+        }
+        lua_pop(L, 1);
+    }
     lua_pop(L, 1);
     return s;
 }
@@ -193,57 +218,13 @@ static vs_status read_vehicle(lua_State *L, int t, vs_vehicle *v, vs_error *err)
 {
     memset(v, 0, sizeof *v);
     vs_status s;
-    if ((s = read_string(L, t, "name", v->name, sizeof v->name, "", err)) != VS_OK ||
-        (s = open_table(L, t, "body", "", err)) != VS_OK)
+    if ((s = read_scope(L, t, VS_SCOPE_VEHICLE, "", v, 0, 0, err)) != VS_OK ||
+        (s = read_list(L, t, "axles", VS_SCOPE_AXLE, v, &v->n_axles, VS_MIN_AXLES,
+                       VS_MAX_AXLES, err)) != VS_OK ||
+        (s = read_list(L, t, "points", VS_SCOPE_POINT, v, &v->n_points, 0, VS_MAX_POINTS,
+                       err)) != VS_OK)
         return s;
-    int bt = lua_gettop(L);
-    if ((s = read_number(L, bt, "mass", &v->mass, "body.", err)) == VS_OK &&
-        (s = read_number(L, bt, "pitch_inertia", &v->pitch_inertia, "body.", err)) == VS_OK &&
-        (s = open_table(L, bt, "cg", "body.", err)) == VS_OK) {
-        if ((s = read_number(L, -1, "x", &v->cg_x, "body.cg.", err)) == VS_OK)
-            s = read_number(L, -1, "h", &v->cg_h, "body.cg.", err);
-        lua_pop(L, 1);
-    }
-    lua_pop(L, 1);
-    if (s != VS_OK || (s = open_table(L, t, "axles", "", err)) != VS_OK)
-        return s;
-    int n = (int)lua_rawlen(L, -1);
-    if (n < VS_MIN_AXLES || n > VS_MAX_AXLES) {
-        lua_pop(L, 1);
-        return vs_error_set(err, VS_ERR_INPUT, "axles: %d axles, a vehicle has %d to %d", n,
-                            VS_MIN_AXLES, VS_MAX_AXLES);
-    }
-    v->n_axles = n;
-    for (int i = 0; i < n && s == VS_OK; i++) {
-        if (lua_rawgeti(L, -1, i + 1) != LUA_TTABLE)
-            s = vs_error_set(err, VS_ERR_INPUT, "axle%d: expected a table", i + 1);
-        else
-            s = read_axle(L, lua_gettop(L), i, &v->axle[i], err);
-        lua_pop(L, 1);
-    }
-    lua_pop(L, 1);
-    if (s != VS_OK || (s = open_table(L, t, "points", "", err)) != VS_OK)
-        return s;
-    n = (int)lua_rawlen(L, -1);
-    if (n > VS_MAX_POINTS) {
-        lua_pop(L, 1);
-        return vs_error_set(err, VS_ERR_INPUT, "points: %d measuring points, at most %d", n,
-                            VS_MAX_POINTS);
-    }
-    v->n_points = n;
-    for (int i = 0; i < n && s == VS_OK; i++) {
-        char path[32];
-        snprintf(path, sizeof path, "points[%d].", i + 1);
-        vs_point *p = &v->point[i];
-        if (lua_rawgeti(L, -1, i + 1) != LUA_TTABLE)
-            s = vs_error_set(err, VS_ERR_INPUT, "points[%d]: expected a table", i + 1);
-        else if ((s = read_string(L, -1, "name", p->name, sizeof p->name, path, err)) == VS_OK &&
-                 (s = read_number(L, -1, "x", &p->x, path, err)) == VS_OK)
-            s = read_number(L, -1, "h", &p->h, path, err);
-        lua_pop(L, 1);
-    }
-    lua_pop(L, 1);
-    return s != VS_OK ? s : vs_vehicle_validate(v, err);
+    return vs_vehicle_validate(v, err);
 }
 
 static int vehicle_new(lua_State *L)
@@ -262,115 +243,181 @@ static int vehicle_new(lua_State *L)
 
 /* ---- v:table(): the vehicle-file table ----------------------------------------- */
 
-static void set_number(lua_State *L, const char *key, double x)
+static int at_default(const vs_field *f, const void *at)
 {
-    lua_pushnumber(L, x);
-    lua_setfield(L, -2, key);
+    if (f->required)
+        return 0;
+    switch (f->kind) {
+    case VS_FIELD_REAL: return *(const double *)at == f->deflt;
+    case VS_FIELD_COUNT: return *(const int *)at == (int)f->deflt;
+    case VS_FIELD_TEXT: return f->deflt_text && strcmp(at, f->deflt_text) == 0;
+    case VS_FIELD_SIX: {
+        /* exactly vs_charac_zero's, so leaving it out loads back the same vehicle */
+        vs_charac z;
+        vs_charac_zero(&z);
+        const double *zero = (const double *)((const char *)&z + (f->offset - f->charac));
+        return memcmp(zero, at, 6 * sizeof(double)) == 0;
+    }
+    }
+    return 0;
 }
 
-static void set_integer(lua_State *L, const char *key, int n)
+/* A component (damper, bumpstop, tyre.damping) is left out of the table when
+ * all its fields are optional and at their defaults: an absent component. */
+static int group_absent(vs_vehicle *v, const vs_field *f, int axle, int point)
 {
-    lua_pushinteger(L, n);
-    lua_setfield(L, -2, key);
+    size_t len = vs_field_group_length(f);
+    if (len == 0)
+        return 0;
+    for (int i = 0; i < vs_vehicle_n_fields; i++) {
+        const vs_field *g = &vs_vehicle_fields[i];
+        if (g->scope == f->scope && vs_field_group_length(g) == len &&
+            strncmp(g->path, f->path, len) == 0 && !at_default(g, vs_field_at(v, g, axle, point)))
+            return 0;
+    }
+    return 1;
 }
 
-static void set_xc(lua_State *L, const vs_charac *ch)
+/* Push subtable `key` of the table on top, creating it when missing. */
+static void push_subtable(lua_State *L, const char *key)
 {
-    vs_lua_push_array(L, ch->x, 6);
-    lua_setfield(L, -2, "x");
-    vs_lua_push_array(L, ch->c, 6);
-    lua_setfield(L, -2, "c");
-}
-
-/* Exactly vs_charac_zero: what a missing component becomes, so leaving it out
- * of the table loads back the same vehicle. */
-static int is_default_zero(const vs_charac *ch)
-{
-    vs_charac z;
-    vs_charac_zero(&z);
-    return memcmp(z.x, ch->x, sizeof z.x) == 0 && memcmp(z.c, ch->c, sizeof z.c) == 0;
-}
-
-static int is_absent(const vs_element *e)
-{
-    return e->ratio == 1 && e->count == 1 && e->initial == 0 && is_default_zero(&e->ch);
-}
-
-/* optional: a damper or bump stop, left out when absent */
-static void set_element(lua_State *L, const char *key, const vs_element *e, int has_initial,
-                        int optional)
-{
-    if (optional && is_absent(e))
+    if (lua_getfield(L, -1, key) == LUA_TTABLE)
         return;
-    lua_createtable(L, 0, 5);
-    set_number(L, "ratio", e->ratio);
-    set_integer(L, "count", e->count);
-    if (has_initial)
-        set_number(L, "initial", e->initial);
-    set_xc(L, &e->ch);
-    lua_setfield(L, -2, key);
+    lua_pop(L, 1);
+    lua_newtable(L);
+    lua_pushvalue(L, -1);
+    lua_setfield(L, -3, key);
+}
+
+/* Every row of `scope` into the table on top of the stack. */
+static void write_scope(lua_State *L, vs_vehicle *v, vs_field_scope scope, int axle, int point)
+{
+    for (int i = 0; i < vs_vehicle_n_fields; i++) {
+        const vs_field *f = &vs_vehicle_fields[i];
+        if (f->scope != scope || (scope == VS_SCOPE_AXLE && axle + 1 < f->first_axle) ||
+            group_absent(v, f, axle, point))
+            continue;
+        int top = lua_gettop(L);
+        const char *rest = f->path, *dot;
+        while ((dot = strchr(rest, '.')) != NULL) {
+            char key[32];
+            snprintf(key, sizeof key, "%.*s", (int)(dot - rest), rest);
+            push_subtable(L, key);
+            rest = dot + 1;
+        }
+        const void *at = vs_field_at(v, f, axle, point);
+        switch (f->kind) {
+        case VS_FIELD_REAL: lua_pushnumber(L, *(const double *)at); break;
+        case VS_FIELD_COUNT: lua_pushinteger(L, *(const int *)at); break;
+        case VS_FIELD_TEXT: lua_pushstring(L, at); break;
+        case VS_FIELD_SIX: vs_lua_push_array(L, at, 6); break;
+        }
+        lua_setfield(L, -2, rest);
+        lua_settop(L, top);
+    }
 }
 
 static int vehicle_table(lua_State *L)
 {
-    const vs_vehicle *v = vs_lua_check_vehicle(L, 1);
+    vs_vehicle *v = vs_lua_check_vehicle(L, 1);
     lua_createtable(L, 0, 4);
-    lua_pushstring(L, v->name);
-    lua_setfield(L, -2, "name");
-
-    lua_createtable(L, 0, 3);
-    set_number(L, "mass", v->mass);
-    set_number(L, "pitch_inertia", v->pitch_inertia);
-    lua_createtable(L, 0, 2);
-    set_number(L, "x", v->cg_x);
-    set_number(L, "h", v->cg_h);
-    lua_setfield(L, -2, "cg");
-    lua_setfield(L, -2, "body");
-
+    write_scope(L, v, VS_SCOPE_VEHICLE, 0, 0);
     if (v->n_points > 0) {
         lua_createtable(L, v->n_points, 0);
         for (int i = 0; i < v->n_points; i++) {
             lua_createtable(L, 0, 3);
-            lua_pushstring(L, v->point[i].name);
-            lua_setfield(L, -2, "name");
-            set_number(L, "x", v->point[i].x);
-            set_number(L, "h", v->point[i].h);
+            write_scope(L, v, VS_SCOPE_POINT, 0, i);
             lua_rawseti(L, -2, i + 1);
         }
         lua_setfield(L, -2, "points");
     }
-
     lua_createtable(L, v->n_axles, 0);
     for (int i = 0; i < v->n_axles; i++) {
-        const vs_axle *a = &v->axle[i];
         lua_createtable(L, 0, 8);
-        set_number(L, "unsprung_mass", a->unsprung_mass);
-        if (i > 0)
-            set_number(L, "spacing", a->spacing);
-        lua_createtable(L, 0, 2);
-        set_number(L, "d", a->arm_d);
-        set_number(L, "e", a->arm_e);
-        lua_setfield(L, -2, "arm");
-        set_element(L, "spring", &a->spring, 1, 0);
-        set_element(L, "damper", &a->damper, 0, 1);
-        set_element(L, "bumpstop", &a->bumpstop, 1, 1);
-        lua_createtable(L, 0, 5);
-        set_number(L, "radius", a->tyre.radius);
-        set_number(L, "initial", a->tyre.initial);
-        set_integer(L, "count", a->tyre.count);
-        lua_createtable(L, 0, 2);
-        set_xc(L, &a->tyre.stiffness);
-        lua_setfield(L, -2, "stiffness");
-        if (!is_default_zero(&a->tyre.damping)) {
-            lua_createtable(L, 0, 2);
-            set_xc(L, &a->tyre.damping);
-            lua_setfield(L, -2, "damping");
-        }
-        lua_setfield(L, -2, "tyre");
+        write_scope(L, v, VS_SCOPE_AXLE, i, 0);
         lua_rawseti(L, -2, i + 1);
     }
     lua_setfield(L, -2, "axles");
     return 1;
+}
+
+/* ---- vs.vehicle.fields: the field table for Lua -------------------------------- */
+
+static const char *scope_name(vs_field_scope s)
+{
+    return s == VS_SCOPE_VEHICLE ? "vehicle" : s == VS_SCOPE_AXLE ? "axle" : "point";
+}
+
+static const char *kind_name(vs_field_kind k)
+{
+    return k == VS_FIELD_REAL ? "real" : k == VS_FIELD_COUNT ? "count" : k == VS_FIELD_SIX ? "six"
+                                                                                          : "text";
+}
+
+/* { path = "axle*.damper.c", field = "damper.c", scope = "axle", kind = "six",
+ *   unit = "N·s/m", legacy = { 24, 87, 150, 213 }, default = {6} | x | "…" | nil,
+ *   required = bool, first_axle = 1, description = "…" } */
+static void push_field(lua_State *L, const vs_field *f)
+{
+    lua_createtable(L, 0, 10);
+    if (f->scope == VS_SCOPE_VEHICLE)
+        lua_pushstring(L, f->path);
+    else
+        lua_pushfstring(L, f->scope == VS_SCOPE_AXLE ? "axle*.%s" : "points.*.%s", f->path);
+    lua_setfield(L, -2, "path");
+    lua_pushstring(L, f->path);
+    lua_setfield(L, -2, "field");
+    lua_pushstring(L, scope_name(f->scope));
+    lua_setfield(L, -2, "scope");
+    lua_pushstring(L, kind_name(f->kind));
+    lua_setfield(L, -2, "kind");
+    lua_pushstring(L, f->unit);
+    lua_setfield(L, -2, "unit");
+    lua_pushstring(L, f->description);
+    lua_setfield(L, -2, "description");
+    lua_pushboolean(L, f->required);
+    lua_setfield(L, -2, "required");
+    if (f->scope == VS_SCOPE_AXLE) {
+        lua_pushinteger(L, f->first_axle);
+        lua_setfield(L, -2, "first_axle");
+    }
+    if (f->legacy && f->scope == VS_SCOPE_VEHICLE) {
+        lua_pushinteger(L, vs_field_legacy_number(f, 0, 0));
+        lua_setfield(L, -2, "legacy");
+    } else if (f->legacy && f->scope == VS_SCOPE_AXLE) {
+        lua_createtable(L, VS_MAX_AXLES, 0); /* per axle; of entry 1 for a six */
+        for (int a = 0; a < VS_MAX_AXLES; a++) {
+            int n = vs_field_legacy_number(f, a, 0);
+            if (n > 0) {
+                lua_pushinteger(L, n);
+                lua_rawseti(L, -2, a + 1);
+            }
+        }
+        lua_setfield(L, -2, "legacy");
+    }
+    if (!f->required) {
+        if (f->kind == VS_FIELD_SIX) {
+            vs_charac z;
+            vs_charac_zero(&z);
+            vs_lua_push_array(L, (const double *)((const char *)&z + (f->offset - f->charac)), 6);
+        } else if (f->kind == VS_FIELD_TEXT) {
+            lua_pushstring(L, f->deflt_text);
+        } else if (f->kind == VS_FIELD_COUNT) {
+            lua_pushinteger(L, (lua_Integer)f->deflt);
+        } else {
+            lua_pushnumber(L, f->deflt);
+        }
+        lua_setfield(L, -2, "default");
+    }
+}
+
+static void push_fields(lua_State *L)
+{
+    lua_createtable(L, vs_vehicle_n_fields, 0);
+    for (int i = 0; i < vs_vehicle_n_fields; i++) {
+        push_field(L, &vs_vehicle_fields[i]);
+        lua_rawseti(L, -2, i + 1);
+    }
 }
 
 /* ---- parameters ------------------------------------------------------------- */
@@ -492,38 +539,9 @@ static int vehicle_wheel_positions(lua_State *L)
     return 1;
 }
 
-static int same_charac(const vs_charac *a, const vs_charac *b)
-{
-    return memcmp(a->x, b->x, sizeof a->x) == 0 && memcmp(a->c, b->c, sizeof a->c) == 0;
-}
-
-static int same_element(const vs_element *a, const vs_element *b)
-{
-    return a->ratio == b->ratio && a->count == b->count && a->initial == b->initial &&
-           same_charac(&a->ch, &b->ch);
-}
-
-/* Field by field (not memcmp of the struct: padding and unused slots differ). */
 static int vehicle_eq(lua_State *L)
 {
-    const vs_vehicle *a = vs_lua_check_vehicle(L, 1), *b = vs_lua_check_vehicle(L, 2);
-    int same = strcmp(a->name, b->name) == 0 && a->mass == b->mass &&
-               a->pitch_inertia == b->pitch_inertia && a->cg_x == b->cg_x &&
-               a->cg_h == b->cg_h && a->n_axles == b->n_axles && a->n_points == b->n_points;
-    for (int i = 0; same && i < a->n_axles; i++) {
-        const vs_axle *p = &a->axle[i], *q = &b->axle[i];
-        same = p->unsprung_mass == q->unsprung_mass && p->spacing == q->spacing &&
-               p->arm_d == q->arm_d && p->arm_e == q->arm_e &&
-               same_element(&p->spring, &q->spring) && same_element(&p->damper, &q->damper) &&
-               same_element(&p->bumpstop, &q->bumpstop) && p->tyre.radius == q->tyre.radius &&
-               p->tyre.initial == q->tyre.initial && p->tyre.count == q->tyre.count &&
-               same_charac(&p->tyre.stiffness, &q->tyre.stiffness) &&
-               same_charac(&p->tyre.damping, &q->tyre.damping);
-    }
-    for (int i = 0; same && i < a->n_points; i++)
-        same = strcmp(a->point[i].name, b->point[i].name) == 0 &&
-               a->point[i].x == b->point[i].x && a->point[i].h == b->point[i].h;
-    lua_pushboolean(L, same);
+    lua_pushboolean(L, vs_vehicle_equal(vs_lua_check_vehicle(L, 1), vs_lua_check_vehicle(L, 2)));
     return 1;
 }
 
@@ -556,6 +574,8 @@ int vs_lua_open_vehicle(lua_State *L)
         {"new", vehicle_new}, {"assign", vehicle_assign}, {"raise", vehicle_raise}, {NULL, NULL}};
     lua_newtable(L);
     luaL_setfuncs(L, functions, 0);
+    push_fields(L);
+    lua_setfield(L, -2, "fields");
     lua_insert(L, -2);
     lua_setfield(L, -2, "metatable");
     return 1;
