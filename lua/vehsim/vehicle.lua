@@ -68,6 +68,19 @@ KEYS.vehicle[""].points, KEYS.vehicle[""].axles = true, true
 
 local function default_of(field) return FIELD[field].default end
 
+-- LEAVES[scope][group]: the numbers (real, count) directly in a table of the file,
+-- { key =, field = the row }, in the table's order
+local LEAVES = { vehicle = {}, axle = {}, point = {} }
+for _, f in ipairs(M.fields) do
+  if f.kind == "real" or f.kind == "count" then
+    local group, key = f.field:match "^(.*)%.([^.]*)$"
+    if not group then group, key = "", f.field end
+    local list = LEAVES[f.scope][group] or {}
+    LEAVES[f.scope][group] = list
+    list[#list + 1] = { key = key, field = f }
+  end
+end
+
 -- ---- messages ----------------------------------------------------------------------
 
 -- an error at the user's line (past the frames of lua/vehsim)
@@ -202,6 +215,19 @@ local function xc_of(t, path)
   return six(t, "x", path), six(t, "c", path)
 end
 
+-- every number of `group` (of `scope`) from table t into out, with its default
+-- (axle: the 1-based axle; a field from a later axle on is left out)
+local function leaves(t, scope, group, path, out, axle)
+  for _, leaf in ipairs(LEAVES[scope][group] or {}) do
+    local f = leaf.field
+    if (f.first_axle or 1) <= (axle or 1) and out[leaf.key] == nil then
+      if f.kind == "count" then out[leaf.key] = count(t, leaf.key, path, f.default)
+      else out[leaf.key] = number(t, leaf.key, path, f.default) end
+    end
+  end
+  return out
+end
+
 local CHARAC_FIELDS = KEYS.axle["tyre.stiffness"]
 
 -- tyre.stiffness / tyre.damping: a characteristic object or { x, c }
@@ -219,19 +245,17 @@ end
 
 -- a spring, damper or bump stop: `key` its table in the axle ("damper")
 local function element(value, path, key, required)
-  local has_initial = KEYS.axle[key].initial
-  local e = { ratio = default_of(key .. ".ratio"), count = default_of(key .. ".count"),
-              initial = has_initial and default_of(key .. ".initial") or nil }
+  local e
   if value == nil then
     if required then fail("%s: missing (required)", path) end
+    e = leaves({}, "axle", key, path, {})
     e.x, e.c = ZERO.x, ZERO.c
   elseif is_characteristic(value) then
+    e = leaves({}, "axle", key, path, {})
     e.x, e.c = value.x, value.c
   else
     check_fields(want_table(value, path), path, KEYS.axle[key])
-    e.ratio = number(value, "ratio", path, e.ratio)
-    e.count = count(value, "count", path, e.count)
-    if has_initial then e.initial = number(value, "initial", path, e.initial) end
+    e = leaves(value, "axle", key, path, {})
     e.x, e.c = xc_of(value, path)
   end
   return e
@@ -242,10 +266,10 @@ local TYRE_FIELDS = KEYS.axle.tyre
 local function tyre(value, path)
   if value == nil then fail("%s: missing (required)", path) end
   check_fields(want_table(value, path), path, TYRE_FIELDS)
-  return { radius = number(value, "radius", path), initial = number(value, "initial", path),
-           count = count(value, "count", path, default_of "tyre.count"),
-           stiffness = charac(value.stiffness, path .. ".stiffness", FIELD["tyre.stiffness.c"].required),
-           damping = charac(value.damping, path .. ".damping", FIELD["tyre.damping.c"].required) }
+  local out = leaves(value, "axle", "tyre", path, {})
+  out.stiffness = charac(value.stiffness, path .. ".stiffness", FIELD["tyre.stiffness.c"].required)
+  out.damping = charac(value.damping, path .. ".damping", FIELD["tyre.damping.c"].required)
+  return out
 end
 
 local AXLE_FIELDS = KEYS.axle[""]
@@ -255,7 +279,7 @@ local function axle(t, i)
   local path = "axle" .. i
   check_fields(want_table(t, path), path, AXLE_FIELDS)
   local a = { unsprung_mass = number(t, "unsprung_mass", path) }
-  if i == 1 and t.spacing ~= nil then
+  if i < FIELD.spacing.first_axle and t.spacing ~= nil then
     fail("axle1.spacing = %s: the front axle has no spacing (spacing is the distance from the "
          .. "previous axle)", tostring(t.spacing))
   elseif i > 1 then
@@ -268,7 +292,8 @@ local function axle(t, i)
   if t.arm == nil then fail("%s.arm: missing (required: arm = { d = …, e = … })", path) end
   local arm = want_table(t.arm, path .. ".arm")
   check_fields(arm, path .. ".arm", ARM_FIELDS)
-  a.arm = { d = number(arm, "d", path .. ".arm"), e = number(arm, "e", path .. ".arm") }
+  leaves(t, "axle", "", path, a, i)
+  a.arm = leaves(arm, "axle", "arm", path .. ".arm", {})
   a.spring = element(t.spring, path .. ".spring", "spring", true)
   a.damper = element(t.damper, path .. ".damper", "damper", false)
   a.bumpstop = element(t.bumpstop, path .. ".bumpstop", "bumpstop", false)
@@ -287,7 +312,7 @@ local function point(t, i)
     fail("%s.name = %q: a point name is a word (letters, digits, _), used in paths like "
          .. "points.NAME.x and channels like NAME.az", path, name)
   end
-  return { name = name, x = number(t, "x", path), h = number(t, "h", path) }
+  return leaves(t, "point", "", path, { name = name })
 end
 
 -- a sequence: keys 1..#t only
@@ -319,11 +344,10 @@ local function normalize(t)
   check_fields(cg, "body.cg", CG_FIELDS)
   local out = {
     name = name,
-    body = { mass = number(body, "mass", "body"),
-             pitch_inertia = number(body, "pitch_inertia", "body"),
-             cg = { x = number(cg, "x", "body.cg"), h = number(cg, "h", "body.cg") } },
+    body = leaves(body, "vehicle", "body", "body", {}),
     points = {}, axles = {},
   }
+  out.body.cg = leaves(cg, "vehicle", "body.cg", "body.cg", {})
   if t.axles == nil then fail("axles: missing (required: 2 to 4 axles, front first)") end
   local axles = list(t.axles, "axles")
   if #axles < 2 or #axles > 4 then fail("axles: %d axles, a vehicle has 2 to 4", #axles) end
