@@ -614,62 +614,91 @@ end
 -- the units of x and c of a characteristic ("spring", "tyre.stiffness")
 local function units(group) return FIELD[group .. ".x"].unit, FIELD[group .. ".c"].unit end
 
+-- TREE[scope]: the tables of a vehicle file as the field table orders them, a node
+-- { key =, field = row } (a value) or { key =, children = { nodes... } } (a table)
+local TREE = { vehicle = { children = {} }, axle = { children = {} }, point = { children = {} } }
+for _, f in ipairs(M.fields) do
+  local node, keys = TREE[f.scope], {}
+  for key in f.field:gmatch "[^.]+" do keys[#keys + 1] = key end
+  for i = 1, #keys - 1 do
+    local child
+    for _, c in ipairs(node.children) do if c.key == keys[i] and c.children then child = c end end
+    if not child then
+      child = { key = keys[i], children = {} }
+      node.children[#node.children + 1] = child
+    end
+    node = child
+  end
+  node.children[#node.children + 1] = { key = keys[#keys], field = f }
+end
+
+local function value_text(f, x)
+  if f.kind == "text" then return string.format("%q", x) end
+  return f.kind == "six" and serialize(x) or format_number(x)
+end
+
+local function comment(text) return text ~= "" and "  -- " .. text or "" end
+
+-- a table of plain values only (cg, arm, a point) goes on one line
+local function flat(node)
+  for _, c in ipairs(node.children) do
+    if c.children or c.field.kind == "six" then return false end
+  end
+  return true
+end
+
+local function units_of(node) -- "m", or "kg, m"
+  local seen, list = {}, {}
+  for _, c in ipairs(node.children) do
+    local u = c.field and c.field.unit or ""
+    if u ~= "" and not seen[u] then seen[u], list[#list + 1] = true, u end
+  end
+  return table.concat(list, ", ")
+end
+
+local function inline(node, t) -- "{ x = 1.2, h = 1.1 }"
+  local parts = {}
+  for _, c in ipairs(node.children) do
+    if t[c.key] ~= nil then parts[#parts + 1] = c.key .. " = " .. value_text(c.field, t[c.key]) end
+  end
+  return "{ " .. table.concat(parts, ", ") .. " }"
+end
+
+-- the fields of `node` from table t, one a line with its unit; absent components are left out
+local function write_node(line, node, t, indent)
+  for _, c in ipairs(node.children) do
+    local x = t[c.key]
+    if x ~= nil and c.field then
+      local f = c.field
+      line(indent, "%s = %s,%s", c.key, value_text(f, x),
+           comment(f.kind == "six" and f.unit or f.unit == "" and f.description or f.unit .. ": " .. f.description))
+    elseif x ~= nil and flat(c) then
+      line(indent, "%s = %s,%s", c.key, inline(c, x), comment(units_of(c)))
+    elseif x ~= nil then
+      line(indent, "%s = {", c.key)
+      write_node(line, c, x, indent + 1)
+      line(indent, "},")
+    end
+  end
+end
+
 local function vehicle_file(v)
   local t = v:table()
   local out = {}
   local function line(indent, fmt, ...) out[#out + 1] = string.rep("  ", indent) .. string.format(fmt, ...) end
-  local n = format_number
-  local function xc(indent, c, group)
-    local ux, uc = units(group)
-    line(indent, "x = %s,  -- %s", serialize(c.x), ux)
-    line(indent, "c = %s,  -- %s", serialize(c.c), uc)
-  end
-  local function element(key, e)
-    if not e then return end
-    line(3, "%s = {", key)
-    if e.initial then
-      line(4, "ratio = %s, count = %d, initial = %s,  -- initial deflection (m)", n(e.ratio), e.count, n(e.initial))
-    else
-      line(4, "ratio = %s, count = %d,", n(e.ratio), e.count)
-    end
-    xc(4, e, key)
-    line(3, "},")
-  end
   line(0, "-- vehicle file written by vehsim %s; read it with vs.vehicle.load(path)", core.version)
   line(0, "-- SI units; x behind the front axle, h above the ground (docs/vehicles.md, docs/theory/model.md)")
   line(0, "return {")
-  line(1, "name = %q,", t.name)
-  line(1, "body = {")
-  line(2, "mass = %s,  -- kg (sprung)", n(t.body.mass))
-  line(2, "pitch_inertia = %s,  -- kg·m² about the CG", n(t.body.pitch_inertia))
-  line(2, "cg = { x = %s, h = %s },  -- m", n(t.body.cg.x), n(t.body.cg.h))
-  line(1, "},")
+  write_node(line, TREE.vehicle, t, 1)
   if t.points then
-    line(1, "points = {  -- measuring points (m)")
-    for _, p in ipairs(t.points) do line(2, "{ name = %q, x = %s, h = %s },", p.name, n(p.x), n(p.h)) end
+    line(1, "points = {  -- measuring points")
+    for _, p in ipairs(t.points) do line(2, "%s,%s", inline(TREE.point, p), comment(units_of(TREE.point))) end
     line(1, "},")
   end
   line(1, "axles = {")
   for i, a in ipairs(t.axles) do
     line(2, "{  -- axle %d%s", i, i == 1 and " (front)" or "")
-    line(3, "unsprung_mass = %s,  -- kg", n(a.unsprung_mass))
-    if a.spacing then line(3, "spacing = %s,  -- m from axle %d", n(a.spacing), i - 1) end
-    line(3, "arm = { d = %s, e = %s },  -- m: equivalent arm length (> 0 trailing), pivot above the wheel centre",
-         n(a.arm.d), n(a.arm.e))
-    element("spring", a.spring)
-    element("damper", a.damper)
-    element("bumpstop", a.bumpstop)
-    line(3, "tyre = {")
-    line(4, "radius = %s, initial = %s, count = %d,  -- m; initial: static deflection (m, <= 0)",
-         n(a.tyre.radius), n(a.tyre.initial), a.tyre.count)
-    for _, key in ipairs { "stiffness", "damping" } do
-      if a.tyre[key] then
-        line(4, "%s = {", key)
-        xc(5, a.tyre[key], "tyre." .. key)
-        line(4, "},")
-      end
-    end
-    line(3, "},")
+    write_node(line, TREE.axle, a, 3)
     line(2, "},")
   end
   line(1, "},")
