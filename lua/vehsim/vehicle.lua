@@ -215,6 +215,32 @@ local function xc_of(t, path)
   return six(t, "x", path), six(t, "c", path)
 end
 
+-- TREE[scope]: the tables of a vehicle file as the field table orders them, a node
+-- { key =, field = row } (a value) or { key =, children = { nodes... } } (a table)
+local TREE = { vehicle = { children = {} }, axle = { children = {} }, point = { children = {} } }
+for _, f in ipairs(M.fields) do
+  local node, keys = TREE[f.scope], {}
+  for key in f.field:gmatch "[^.]+" do keys[#keys + 1] = key end
+  for i = 1, #keys - 1 do
+    local child
+    for _, c in ipairs(node.children) do if c.key == keys[i] and c.children then child = c end end
+    if not child then
+      child = { key = keys[i], children = {} }
+      node.children[#node.children + 1] = child
+    end
+    node = child
+  end
+  node.children[#node.children + 1] = { key = keys[#keys], field = f }
+end
+
+-- a table of plain values only (cg, arm, a point) goes on one line
+local function flat(node)
+  for _, c in ipairs(node.children) do
+    if c.children or c.field.kind == "six" then return false end
+  end
+  return true
+end
+
 -- every number of `group` (of `scope`) from table t into out, with its default
 -- (axle: the 1-based axle; a field from a later axle on is left out)
 local function leaves(t, scope, group, path, out, axle)
@@ -228,16 +254,15 @@ local function leaves(t, scope, group, path, out, axle)
   return out
 end
 
-local CHARAC_FIELDS = KEYS.axle["tyre.stiffness"]
 
--- tyre.stiffness / tyre.damping: a characteristic object or { x, c }
-local function charac(value, path, required)
+-- tyre.stiffness / tyre.damping (`group`): a characteristic object or { x, c }
+local function charac(value, path, required, group)
   if value == nil then
     if required then fail("%s: missing (required)", path) end
     return { x = ZERO.x, c = ZERO.c }
   end
   if is_characteristic(value) then return { x = value.x, c = value.c } end
-  check_fields(want_table(value, path), path, CHARAC_FIELDS)
+  check_fields(want_table(value, path), path, KEYS.axle[group])
   local x, c = xc_of(value, path)
   return { x = x, c = c }
 end
@@ -261,19 +286,58 @@ local function element(value, path, key, required)
   return e
 end
 
-local TYRE_FIELDS = KEYS.axle.tyre
 
-local function tyre(value, path)
-  if value == nil then fail("%s: missing (required)", path) end
-  check_fields(want_table(value, path), path, TYRE_FIELDS)
-  local out = leaves(value, "axle", "tyre", path, {})
-  out.stiffness = charac(value.stiffness, path .. ".stiffness", FIELD["tyre.stiffness.c"].required)
-  out.damping = charac(value.damping, path .. ".damping", FIELD["tyre.damping.c"].required)
+-- a table of the axle that holds characteristics but is not one (tyre)
+local function holder(value, path, group, required)
+  if value == nil then
+    if required then fail("%s: missing (required)", path) end
+    return leaves({}, "axle", group, path, {})
+  end
+  check_fields(want_table(value, path), path, KEYS.axle[group])
+  return leaves(value, "axle", group, path, {})
+end
+
+local function required_of(node) -- a component is required when a field of it is
+  for _, c in ipairs(node.children) do
+    if (c.field and c.field.required) or (c.children and required_of(c)) then return true end
+  end
+  return false
+end
+
+local function has_six(node)
+  for _, c in ipairs(node.children) do if c.field and c.field.kind == "six" then return true end end
+  return false
+end
+
+-- the tables of an axle (arm, spring, damper, bumpstop, tyre) in the field table's order:
+-- plain values (arm), a component with a characteristic, or a holder of characteristics
+local function components(t, node, path, group, out)
+  for _, c in ipairs(node.children) do
+    if c.children then
+      local p, g = path .. "." .. c.key, group == "" and c.key or group .. "." .. c.key
+      if flat(c) then
+        if t[c.key] == nil then
+          local keys = {}
+          for _, leaf in ipairs(c.children) do keys[#keys + 1] = leaf.key .. " = …" end
+          fail("%s: missing (required: %s = { %s })", p, c.key, table.concat(keys, ", "))
+        end
+        local value = want_table(t[c.key], p)
+        check_fields(value, p, KEYS.axle[g])
+        out[c.key] = leaves(value, "axle", g, p, {})
+      elseif has_six(c) and group == "" then
+        out[c.key] = element(t[c.key], p, g, required_of(c))
+      elseif has_six(c) then
+        out[c.key] = charac(t[c.key], p, required_of(c), g)
+      else
+        local value = holder(t[c.key], p, g, required_of(c))
+        out[c.key] = components(t[c.key] or {}, c, p, g, value)
+      end
+    end
+  end
   return out
 end
 
 local AXLE_FIELDS = KEYS.axle[""]
-local ARM_FIELDS = KEYS.axle.arm
 
 local function axle(t, i)
   local path = "axle" .. i
@@ -289,16 +353,8 @@ local function axle(t, i)
     end
     a.spacing = number(t, "spacing", path)
   end
-  if t.arm == nil then fail("%s.arm: missing (required: arm = { d = …, e = … })", path) end
-  local arm = want_table(t.arm, path .. ".arm")
-  check_fields(arm, path .. ".arm", ARM_FIELDS)
   leaves(t, "axle", "", path, a, i)
-  a.arm = leaves(arm, "axle", "arm", path .. ".arm", {})
-  a.spring = element(t.spring, path .. ".spring", "spring", true)
-  a.damper = element(t.damper, path .. ".damper", "damper", false)
-  a.bumpstop = element(t.bumpstop, path .. ".bumpstop", "bumpstop", false)
-  a.tyre = tyre(t.tyre, path .. ".tyre")
-  return a
+  return components(t, TREE.axle, path, "", a)
 end
 
 local POINT_FIELDS = KEYS.point[""]
@@ -614,38 +670,12 @@ end
 -- the units of x and c of a characteristic ("spring", "tyre.stiffness")
 local function units(group) return FIELD[group .. ".x"].unit, FIELD[group .. ".c"].unit end
 
--- TREE[scope]: the tables of a vehicle file as the field table orders them, a node
--- { key =, field = row } (a value) or { key =, children = { nodes... } } (a table)
-local TREE = { vehicle = { children = {} }, axle = { children = {} }, point = { children = {} } }
-for _, f in ipairs(M.fields) do
-  local node, keys = TREE[f.scope], {}
-  for key in f.field:gmatch "[^.]+" do keys[#keys + 1] = key end
-  for i = 1, #keys - 1 do
-    local child
-    for _, c in ipairs(node.children) do if c.key == keys[i] and c.children then child = c end end
-    if not child then
-      child = { key = keys[i], children = {} }
-      node.children[#node.children + 1] = child
-    end
-    node = child
-  end
-  node.children[#node.children + 1] = { key = keys[#keys], field = f }
-end
-
 local function value_text(f, x)
   if f.kind == "text" then return string.format("%q", x) end
   return f.kind == "six" and serialize(x) or format_number(x)
 end
 
 local function comment(text) return text ~= "" and "  -- " .. text or "" end
-
--- a table of plain values only (cg, arm, a point) goes on one line
-local function flat(node)
-  for _, c in ipairs(node.children) do
-    if c.children or c.field.kind == "six" then return false end
-  end
-  return true
-end
 
 local function units_of(node) -- "m", or "kg, m"
   local seen, list = {}, {}
