@@ -19,6 +19,11 @@
 -- `characteristic = vs.characteristic{…}` in its table, or (shorthand, defaults for
 -- ratio/count/initial) as the characteristic object itself: `damper = ch`.
 --
+-- Every field, its default, unit and legacy number is a row of the core's field table
+-- (src/core/vehicle_schema.c), here M.fields = vs.vehicle.fields: the allowed keys, the
+-- defaults, the property proxies, v:parameters(), v:save and the units below are read
+-- from it, not listed.
+--
 -- Checks: this file walks the table, refuses unknown fields (with a suggestion), wrong
 -- types, missing required fields and non-integer counts, fills in the defaults and hands
 -- a canonical table (every field present, characteristics as x/c) to the C constructor
