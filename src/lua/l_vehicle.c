@@ -5,7 +5,7 @@
  * lua/vehsim/vehicle.lua, which checks field names and types, fills in the
  * defaults and hands this file a *canonical* vehicle-file table (every field
  * present, characteristics as x/c arrays). Here that table becomes the struct
- * and the struct a table again, both by walking the core's field table,
+ * and the struct a table again (v:table()), both by walking the core's field table;
  * the core validates it (vs_vehicle_validate) and parameters are read and
  * written through the core's registry (paths and legacy numbers).
  *
