@@ -102,9 +102,8 @@ double vs_route_max_height(const vs_route *r, vs_route_cursor *cursor, double x0
 int vs_route_ray(const vs_route *r, vs_route_cursor *cursor, double x0, double y0, double ux,
                  double uy, double smax, double *s);
 
-/* Read a free-format text file: one point a line, "x y" or "x,y" (any mix of
- * blanks, tabs and one comma), '#' starts a comment, blank lines ignored.
- * Anything else is an error naming the file and line. */
+/* Read a two-column text file ("x y", "x,y", "x;y", an optional header):
+ * vs_profile_read_text_opts (profile_text.c) with every option at its default. */
 vs_status vs_profile_read_text(const char *path, vs_profile *out, vs_error *err);
 
 /* The same parser over a buffer in memory; `name` is used in messages. */

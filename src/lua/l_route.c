@@ -1,7 +1,8 @@
 /* l_route.c — Lua binding of road profiles (vehsim.route).
  *
  *   core.route_new{ x = {...}, y = {...}, duplicates = "nudge" | "error" }
- *   core.route_load(path [, opts])         free-format "x y" / "x,y" text
+ *   core.route_load(path [, { x =, z =, track =, unit =, x_unit =, z_unit =,
+ *                             duplicates = }])   text / CSV (profile_text.h)
  *   rt:height(x | {x...}), rt:slope(x), rt:eval(x) -> height, slope, inside
  *   rt:contains(x), rt:start(), rt:finish(), rt:length(), #rt, rt:points()
  * Generators and the OpenCRG reader live in l_roads.c. */
@@ -9,6 +10,7 @@
 
 #include <stdio.h>
 
+#include "profile_text.h"
 #include "vs_lua.h"
 
 typedef struct {
@@ -78,7 +80,9 @@ static int push_profile_as_route(lua_State *L, vs_profile *p, vs_route_duplicate
 
 static int route_new(lua_State *L)
 {
+    static const char *const known[] = {"x", "y", "duplicates", NULL};
     vs_lua_check_table(L, 1);
+    vs_lua_check_keys(L, 1, "route", "field", known);
     vs_route_duplicates dup = check_duplicates_option(L, 1);
     size_t nx, ny;
     lua_getfield(L, 1, "x");
@@ -96,13 +100,82 @@ static int route_new(lua_State *L)
     return 1;
 }
 
+/* A column option at the top of the stack: a header name or a number >= 1. */
+static void check_column(lua_State *L, const char *option, const char **name, int *no)
+{
+    int isnum;
+    lua_Integer i = lua_tointegerx(L, -1, &isnum);
+    if (lua_type(L, -1) == LUA_TSTRING) {
+        *name = vs_lua_check_text(L, -1, option);
+    } else if (isnum && i >= 1 && i <= VS_TEXT_MAX_COLUMNS) {
+        *no = (int)i;
+    } else {
+        luaL_tolstring(L, -1, NULL);
+        vs_lua_error(L, "route.load: %s = %s: give a column name (\"left\") or number (1 to %d)",
+                     option, lua_tostring(L, -1), VS_TEXT_MAX_COLUMNS);
+    }
+}
+
+static const char *opt_string(lua_State *L, int index, const char *key)
+{
+    int t = lua_getfield(L, index, key);
+    const char *v = NULL;
+    if (t == LUA_TSTRING)
+        v = vs_lua_check_text(L, -1, key);
+    else if (t != LUA_TNIL)
+        vs_lua_error(L, "route.load: %s must be a string, got %s", key, luaL_typename(L, -1));
+    lua_pop(L, 1); /* the string stays alive in the options table */
+    return v;
+}
+
+/* The options of route.load (index 2) into o; unknown keys are refused. */
+static void check_load_options(lua_State *L, vs_profile_text_opts *o)
+{
+    static const char *const known[] = {"x", "z", "track", "unit", "x_unit", "z_unit",
+                                        "duplicates", NULL};
+    memset(o, 0, sizeof *o);
+    if (lua_isnoneornil(L, 2))
+        return;
+    vs_lua_check_table(L, 2);
+    vs_lua_check_keys(L, 2, "route.load", "option", known);
+    if (lua_getfield(L, 2, "x") != LUA_TNIL)
+        check_column(L, "x", &o->x_name, &o->x_no);
+    lua_pop(L, 1);
+    int t = lua_getfield(L, 2, "z");
+    if (t == LUA_TTABLE) { /* z = {a, b}: two tracks averaged */
+        if (luaL_len(L, -1) != 2)
+            vs_lua_error(L, "route.load: z = {a, b} averages exactly two columns, got %d",
+                         (int)luaL_len(L, -1));
+        for (int k = 0; k < 2; k++) {
+            lua_rawgeti(L, -1, k + 1);
+            check_column(L, "z", &o->z_name[k], &o->z_no[k]);
+            lua_pop(L, 1);
+        }
+        o->nz = 2;
+    } else if (t != LUA_TNIL) {
+        check_column(L, "z", &o->z_name[0], &o->z_no[0]);
+        o->nz = 1;
+    }
+    lua_pop(L, 1);
+    o->track = opt_string(L, 2, "track");
+    const char *unit = opt_string(L, 2, "unit");
+    o->x_unit = opt_string(L, 2, "x_unit");
+    o->z_unit = opt_string(L, 2, "z_unit");
+    if (unit && (o->x_unit || o->z_unit))
+        vs_lua_error(L, "route.load: give unit (both columns) or x_unit / z_unit, not both");
+    if (unit)
+        o->x_unit = o->z_unit = unit;
+}
+
 static int route_load(lua_State *L)
 {
     const char *path = vs_lua_check_text(L, 1, "route.load: path");
+    vs_profile_text_opts opts;
+    check_load_options(L, &opts);
     vs_route_duplicates dup = check_duplicates_option(L, 2);
     vs_profile p;
     vs_error err;
-    if (vs_profile_read_text(path, &p, &err) != VS_OK)
+    if (vs_profile_read_text_opts(path, &opts, &p, &err) != VS_OK)
         return vs_lua_raise(L, &err);
     return push_profile_as_route(L, &p, dup, path);
 }

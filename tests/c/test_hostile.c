@@ -108,7 +108,7 @@ static const struct road_row {
     {"unsorted with duplicates, refused", "5 0\n1 0\n3 0.1\n1 0.2\n", VS_OK, VS_ERR_INPUT, VS_ROUTE_REFUSE, "hostile.txt: x = 1 appears more than once with different heights", "(line 2) and y = 0.2 (line 4)"},
     {"non-numeric y", "0 0\n1 abc\n2 0\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt:2:", "\"1 abc\""},
     {"non-numeric x", "0 0\n1 0\nx 0\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt:3:", NULL},
-    {"one number", "0 0\n1\n2 0\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt:2:", "expected two numbers"},
+    {"one number", "0 0\n1\n2 0\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt:2:", "1 field where line 1 has 2"},
     {"three numbers", "0 0 0\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt:1:", NULL},
     {"two commas", "0,,0\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt:1:", NULL},
     {"nan", "0 0\n1 nan\n2 0\n", VS_ERR_FORMAT, VS_OK, VS_ROUTE_NUDGE, "hostile.txt:2:", NULL},

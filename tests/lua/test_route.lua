@@ -55,7 +55,7 @@ T.raises(function() vs.route.load(path) end, "swings to y = -0.2286 m at x = 5.3
 f = assert(io.open(path, "w"))
 f:write("0 0\n1 0\n2 zero\n")
 f:close()
-T.raises(function() vs.route.load(path) end, path .. ":3: expected two numbers", "file:line in the message")
+T.raises(function() vs.route.load(path) end, path .. ":3: column 2: expected a number, got \"zero\"", "file:line in the message")
 T.raises(function() vs.route.load(dir .. "/missing.txt") end, "cannot open road file", "missing file")
 
 -- a measured-road sized route: 10^5 points, queries agree with the knots
