@@ -163,6 +163,9 @@ static void check_load_options(lua_State *L, vs_profile_text_opts *o)
     o->z_unit = opt_string(L, 2, "z_unit");
     if (unit && (o->x_unit || o->z_unit))
         vs_lua_error(L, "route.load: give unit (both columns) or x_unit / z_unit, not both");
+    if (unit && vs_length_unit(unit) == 0)
+        vs_lua_error(L, "route.load: unit = \"%s\" is not a length unit (use m, cm, mm, um or km)",
+                     unit);
     if (unit)
         o->x_unit = o->z_unit = unit;
 }
