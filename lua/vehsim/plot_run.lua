@@ -14,6 +14,7 @@ local UNITS = {
   z = "m", vz = "m/s", az = "m/s^2", angle = "rad", acc = "rad/s^2",
   deflection = "m", tyre_deflection = "m", tyre_rate = "m/s", force = "N",
   spring_force = "N", damper_force = "N", bumpstop_force = "N", time = "s",
+  force_angle = "rad", area_factor = "1",
 }
 
 local function unit(name)

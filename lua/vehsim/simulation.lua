@@ -6,7 +6,7 @@
 --     initial = { q = {...}, qd = {...} } })
 -- run:channel "cg.az", run:rms "cg.az", run:min(name, t0, t1), run:max, run:mean
 -- run:criterion(n)          the thesis's criterion n (1-172, docs/legacy-numbers.md)
--- run:csv(path [, names])   channels as CSV (all by default), written atomically
+-- run:csv(path [, names])   channels as CSV (all by default, units in the header), written atomically
 -- run:rcd(path)             the thesis's ride-comfort file: time, CG acc, pitch acc, MP1, MP2
 -- run:summary(), run:equilibrium()
 -- vs.equilibrium(vehicle [, option [, route]]) -> report (prints as a table)
@@ -15,6 +15,7 @@
 local core = require "vehsim.core"
 local files = require "vehsim.files"
 local legacy = require "vehsim.legacy"
+local plot_run = require "vehsim.plot_run" -- channel units
 local util = require "vehsim.util"
 local fail = util.fail
 
@@ -218,13 +219,26 @@ local function check_path(fn, path)
   if type(path) ~= "string" or path == "" then fail("%s: expected a file name, got %s", fn, type(path)) end
 end
 
+-- One header row "time [s],cg.az [m/s^2],...": the unit in brackets after the
+-- name keeps the file one header and numbers (pandas, gnuplot's columnhead,
+-- spreadsheets and vs.route.load read it as it is; a second header row would
+-- turn every column into text).
+local function csv_header(names)
+  local head = {}
+  for i, name in ipairs(names) do
+    local unit = plot_run.channel_unit(name)
+    head[i] = unit ~= "" and string.format("%s [%s]", name, unit) or name
+  end
+  return table.concat(head, ",")
+end
+
 function methods:csv(path, names)
   check_path("run:csv", path)
   if names ~= nil and type(names) ~= "table" then fail("run:csv: names must be a list of channel names") end
   local list = { table.unpack(names or self:channels()) } -- the caller's table stays as it was
   if list[1] ~= "time" then table.insert(list, 1, "time") end
   names = list
-  return write_columns(path, self, names, ",", function(ns) return table.concat(ns, ",") end)
+  return write_columns(path, self, names, ",", csv_header)
 end
 
 -- Vehsim2d's .rcd file: time, CG vertical acc, CG pitch acc, MP1 acc, MP2 acc,

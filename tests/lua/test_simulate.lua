@@ -95,7 +95,7 @@ local dir = T.outdir("simulate")
 run:csv(dir .. "/run.csv", { "cg.az", "driver.az" })
 local lines = {}
 for line in io.lines(dir .. "/run.csv") do lines[#lines + 1] = line end
-T.eq(lines[1], "time,cg.az,driver.az", "CSV header")
+T.eq(lines[1], "time [s],cg.az [m/s^2],driver.az [m/s^2]", "CSV header with units")
 T.eq(#lines, run:count() + 1, "CSV rows")
 local t5, a5 = lines[6]:match "^([^,]+),([^,]+)"
 T.near(tonumber(t5), 0.04, 1e-12, "CSV time column")

@@ -150,7 +150,7 @@ local rep = run:report {}
 local cmp = vs.report.compare(run, run)
 
 local WRITERS = {
-  { "run:csv", ".csv", function(p) return run:csv(p) end, "time," },
+  { "run:csv", ".csv", function(p) return run:csv(p) end, "time [s],cg.z [m]," },
   { "run:rcd", ".rcd", function(p) return run:rcd(p) end, nil },
   { "rep:write", ".rms", function(p) rep:write(p:gsub("%.rms$", "")) end, "# vehsim RMS" },
   { "cmp:write", ".csv", function(p) cmp:write(p:gsub("%.csv$", "")) end, "channel,unit" },
