@@ -212,6 +212,42 @@ end
 
 -- ---- evaluating points ------------------------------------------------------------------
 
+-- optimised_vehicle.lua must not pass for the baseline: the vehicle's name
+-- gets "(optimised DATE)" (names are at most 63 bytes) and the file a comment
+-- header with the study that made it: script, folder, method, X by variable
+-- name, F and the date. Returns the renamed vehicle.
+local function save_optimum(best_vehicle, path, manifest, vars, result)
+  local date = os.date("!%Y-%m-%dT%H:%M:%SZ")
+  local t = best_vehicle:table()
+  local suffix = " (optimised " .. date:sub(1, 10) .. ")"
+  local base = t.name or ""
+  if #base > 63 - #suffix then -- cut, and not inside a UTF-8 character
+    base = base:sub(1, 63 - #suffix):gsub("[\192-\255][\128-\191]*$", "")
+  end
+  t.name = base .. suffix
+  local named = V().vehicle(t)
+  named:save(path)
+  local xs, args = {}, { tostring(manifest.script) }
+  for k, var in ipairs(vars) do xs[k] = string.format("%s = %.10g", var.name, result.x[k]) end
+  for _, a in ipairs(manifest.arguments) do args[#args + 1] = tostring(a) end
+  local head = {
+    string.format("-- the optimum of a vehsim study (vs.optimise), not the baseline %q", best_vehicle.name),
+    string.format("-- study: %s, output %s", table.concat(args, " "), path:match "^(.*)/" or "."),
+    string.format("-- method %s, vehsim %s, started %s, written %s", manifest.method, manifest.vehsim,
+                  manifest.started, date),
+    "-- X (factors on the baseline's values): " .. table.concat(xs, ", "),
+    string.format("-- F = %.10g; %s (%s)%s", result.f, result.converged and "converged" or "NOT converged",
+                  tostring(result.reason), result.feasible == false and "; NO FEASIBLE POINT (least infeasible)" or ""),
+  }
+  local f = assert(io.open(path, "rb"))
+  local text = f:read "a"
+  f:close()
+  -- a newline in a script name or folder must not end the comment
+  files.write_string(path, (table.concat(head, "\n"):gsub("[%c]", function(c) return c == "\n" and c or "?" end))
+                           .. "\n" .. text)
+  return named
+end
+
 -- The vehicle at design point x: each linked parameter = baseline × x_k.
 local function vehicle_at(ctx, x)
   local w = ctx.vehicle:copy()
@@ -556,7 +592,7 @@ function M.optimise(study)
 
   -- results and files
   local best_vehicle = vehicle_at(ctx, result.x)
-  best_vehicle:save(dir .. "/optimised_vehicle.lua")
+  best_vehicle = save_optimum(best_vehicle, dir .. "/optimised_vehicle.lua", manifest, vars, result)
   files.write(dir .. "/lfopc.out", function(f) f:write(minimize.lfopc_out(result)) end)
   local baseline_f = cache[hexs(x0)] and cache[hexs(x0)].f
   manifest.status = "finished"
