@@ -62,8 +62,51 @@ end
 
 local function as_report(t) return setmetatable(t, Report) end
 
+-- ---- the static point against the characteristics' data -----------------------
+-- A characteristic is six points; beyond x1..x6 it goes on with its end slope,
+-- which no data supports. A static equilibrium there is said once on stderr,
+-- naming the axle, the component, the deflection and the data's range (a
+-- component carrying no force, a bump stop in its clearance or an absent one,
+-- is not read at all). A tyre squashed by its radius or more puts the wheel
+-- centre at the road: no static state, refused.
+local STATIC = {
+  { name = "spring", deflection = "spring_deflection", force = "spring_force", path = "spring" },
+  { name = "bump stop", deflection = "bumpstop_deflection", force = "bumpstop_force", path = "bumpstop" },
+  { name = "tyre", deflection = "tyre_deflection", force = "wheel_force", path = "tyre.stiffness" },
+}
+local warned_static = {}
+local function check_static(fn, vehicle, eq)
+  if eq.option == "none" then return end -- a prescribed start, not an equilibrium
+  for i, a in ipairs(eq.axles) do
+    local axle = "axle" .. i
+    local radius = vehicle:get(axle .. ".tyre.radius")
+    if -a.tyre_deflection >= radius then
+      fail("%s: %q %s: the static tyre deflection %.4g m reaches the tyre's radius %.4g m (the wheel " ..
+           "centre at the road): no static state; check the tyre's stiffness and count", fn, vehicle.name,
+           axle, a.tyre_deflection, radius)
+    end
+    for _, c in ipairs(STATIC) do
+      local x = a[c.deflection]
+      if a[c.force] ~= 0 then
+        local lo, hi = vehicle:get(axle .. "." .. c.path .. ".x1"), vehicle:get(axle .. "." .. c.path .. ".x6")
+        if x < lo or x > hi then
+          local message = string.format("%swarning: %s: %q %s %s: the static deflection %.4g m is beyond " ..
+                                        "its characteristic's data [%.4g, %.4g] m (extrapolated with the end " ..
+                                        "slope)\n", util.where(), fn, vehicle.name, axle, c.name, x, lo, hi)
+          if not warned_static[message] then
+            warned_static[message] = true
+            io.stderr:write(message)
+          end
+        end
+      end
+    end
+  end
+end
+
 function M.equilibrium(vehicle, option, route)
-  return as_report(core.run.equilibrium(vehicle, option, route))
+  local report = as_report(core.run.equilibrium(vehicle, option, route))
+  check_static("vs.equilibrium", vehicle, report)
+  return report
 end
 
 -- ---- how long a run lasts ------------------------------------------------------
@@ -131,7 +174,9 @@ local function with_t_end(fn, vehicle, route, opts)
 end
 
 function M.simulate(vehicle, route, opts)
-  return core.run.simulate(vehicle, route, with_t_end("vs.simulate", vehicle, route, opts))
+  local run, partial = core.run.simulate(vehicle, route, with_t_end("vs.simulate", vehicle, route, opts))
+  if run then check_static("vs.simulate", vehicle, run:equilibrium()) end
+  return run, partial -- partial: the message of a run cut short (opts.partial)
 end
 
 -- vs.simulate_many{ {vehicle, route, opts}, ... } (or { vehicle =, route =,
@@ -145,7 +190,14 @@ function M.simulate_many(jobs)
     local vehicle, route = job.vehicle or job[1], job.route or job[2] or false
     plain[i] = { vehicle, route, with_t_end("vs.simulate_many", vehicle, route, job.options or job[3]) }
   end
-  return core.run.simulate_many(plain)
+  local runs, errors = core.run.simulate_many(plain)
+  for i, run in ipairs(runs) do
+    if run then -- a refused static state fails its job, as a failed simulation does
+      local ok, err = pcall(check_static, "vs.simulate_many", plain[i][1], run:equilibrium())
+      if not ok then runs[i], errors[i] = false, util.message(err) end
+    end
+  end
+  return runs, errors
 end
 
 -- vs.workers() -> the number of worker threads; vs.workers(n) sets it (0: one
