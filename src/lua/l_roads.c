@@ -35,36 +35,15 @@ typedef struct {
 static void read_options(lua_State *L, const char *fn, const option_spec *specs, int n,
                          double *values, const char *const *extra)
 {
+    const char *known[16]; /* the numeric options, then the string ones, NULL-ended */
+    int k = 0;
+    for (int i = 0; i < n && k < 15; i++)
+        known[k++] = specs[i].name;
+    for (int i = 0; extra && extra[i] && k < 15; i++)
+        known[k++] = extra[i];
+    known[k] = NULL;
     vs_lua_check_table(L, 1);
-    lua_pushnil(L);
-    while (lua_next(L, 1)) {
-        const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : NULL;
-        int known = 0;
-        for (int i = 0; key && i < n && !known; i++)
-            known = strcmp(key, specs[i].name) == 0;
-        for (int i = 0; key && extra && extra[i] && !known; i++)
-            known = strcmp(key, extra[i]) == 0;
-        if (!known) {
-            luaL_Buffer b;
-            luaL_buffinit(L, &b);
-            for (int i = 0; i < n; i++) {
-                luaL_addstring(&b, i ? ", " : "");
-                luaL_addstring(&b, specs[i].name);
-            }
-            for (int i = 0; extra && extra[i]; i++) {
-                luaL_addstring(&b, ", ");
-                luaL_addstring(&b, extra[i]);
-            }
-            luaL_pushresult(&b);
-            if (key)
-                vs_lua_push_key(L, key, lua_rawlen(L, -3));
-            else
-                lua_pushstring(L, luaL_typename(L, -3));
-            vs_lua_error(L, "%s: unknown option '%s' (options: %s)", fn, lua_tostring(L, -1),
-                         lua_tostring(L, -2));
-        }
-        lua_pop(L, 1);
-    }
+    vs_lua_check_keys(L, 1, fn, "option", known);
     for (int i = 0; i < n; i++) {
         int t = lua_getfield(L, 1, specs[i].name);
         if (t == LUA_TNIL) {
@@ -250,17 +229,9 @@ static int road_crg(lua_State *L)
     double v1 = 0, v2 = 0;
     int mean = 0, absolute = 0;
     if (!lua_isnoneornil(L, 2)) {
+        static const char *const known[] = {"v", "absolute", NULL};
         vs_lua_check_table(L, 2);
-        lua_pushnil(L);
-        while (lua_next(L, 2)) {
-            const char *key = lua_type(L, -2) == LUA_TSTRING ? lua_tostring(L, -2) : "?";
-            if (strcmp(key, "v") != 0 && strcmp(key, "absolute") != 0) {
-                vs_lua_push_key(L, key, strlen(key));
-                return vs_lua_error(L, "crg: unknown option '%s' (options: v, absolute)",
-                                    lua_tostring(L, -1));
-            }
-            lua_pop(L, 1);
-        }
+        vs_lua_check_keys(L, 2, "crg", "option", known);
         int t = lua_getfield(L, 2, "v");
         if (t == LUA_TNUMBER) {
             v1 = lua_tonumber(L, -1);
