@@ -1,6 +1,6 @@
 /* fuzz_road_text.c — libFuzzer harness of the free-format road text reader
- * (vs_profile_parse_text) and the spline built from what it reads
- * (vs_route_from_profile, both duplicate policies, then queries).
+ * (vs_profile_parse_text, and with column and unit choices) and the spline
+ * built from what it reads (vs_route_from_profile, both duplicate policies, then queries).
  *
  * Beyond "no crash, no sanitizer report" it checks the reader's promises:
  * success gives n >= 1 finite points; failure gives a non-empty message
@@ -18,6 +18,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "profile_text.h"
 #include "route.h"
 
 #define NAME "fuzz.txt"
@@ -61,8 +62,33 @@ static void query(const vs_route *r)
         (void)vs_route_ray(r, &cur, x0, top + 1.0, 0.0, -1.0, 2.0 + fabs(top), &t);
 }
 
+/* The same promises for the column and unit choices (profile_text.h): two
+ * tracks averaged from a header's names or columns 2 and 3, and a column by
+ * number in mm. */
+static void choices(const uint8_t *data, size_t size)
+{
+    static const vs_profile_text_opts opts[] = {
+        {.track = "mean", .z_unit = "mm"},
+        {.x_no = 2, .nz = 1, .z_no = {3}, .x_unit = "km"},
+    };
+    for (size_t k = 0; k < sizeof opts / sizeof *opts; k++) {
+        vs_profile p;
+        vs_error err = {0};
+        vs_status s = vs_profile_parse_text_opts((const char *)data, size, NAME, &opts[k], &p, &err);
+        if (s != VS_OK) {
+            check_error(s, &err);
+            require(p.n == 0 && p.x == NULL, "a failed read leaves the profile empty", NULL);
+            continue;
+        }
+        for (size_t i = 0; i < p.n; i++)
+            require(isfinite(p.x[i]) && isfinite(p.y[i]), "every point read is finite", NULL);
+        vs_profile_free(&p);
+    }
+}
+
 int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
 {
+    choices(data, size);
     vs_profile p;
     vs_error err = {0};
     vs_status s = vs_profile_parse_text((const char *)data, size, NAME, &p, &err);
