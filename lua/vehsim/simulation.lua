@@ -64,10 +64,10 @@ local function as_report(t) return setmetatable(t, Report) end
 
 -- ---- the static point against the characteristics' data -----------------------
 -- A characteristic is six points; beyond x1..x6 it goes on with its end slope,
--- which no data supports. A static equilibrium there is said once on stderr,
--- naming the axle, the component, the deflection and the data's range (a
--- component carrying no force, a bump stop in its clearance or an absent one,
--- is not read at all). A tyre squashed by its radius or more puts the wheel
+-- which no data supports. A static equilibrium there is said on stderr, once
+-- per vehicle name, axle and component, naming them, the deflection and the
+-- data's range (a component carrying no force, a bump stop in its clearance
+-- or an absent one, is not read at all). A tyre squashed by its radius or more puts the wheel
 -- centre at the road: no static state, refused.
 local STATIC = {
   { name = "spring", deflection = "spring_deflection", force = "spring_force", path = "spring" },
@@ -93,8 +93,10 @@ local function check_static(fn, vehicle, eq)
           local message = string.format("%swarning: %s: %q %s %s: the static deflection %.4g m is beyond " ..
                                         "its characteristic's data [%.4g, %.4g] m (extrapolated with the end " ..
                                         "slope)\n", util.where(), fn, vehicle.name, axle, c.name, x, lo, hi)
-          if not warned_static[message] then
-            warned_static[message] = true
+          -- once per vehicle and component: a study's thousand variants of it say it once
+          local key = string.format("%q %s %s", vehicle.name, axle, c.name)
+          if not warned_static[key] then
+            warned_static[key] = true
             io.stderr:write(message)
           end
         end

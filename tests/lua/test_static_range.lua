@@ -7,14 +7,7 @@
 package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
 
-local function stderr_of(fn)
-  local real, lines = io.stderr, {}
-  io.stderr = { write = function(_, ...) for _, s in ipairs { ... } do lines[#lines + 1] = s end end }
-  local ok, a = pcall(fn)
-  io.stderr = real
-  assert(ok, a)
-  return table.concat(lines), a
-end
+local stderr_of = T.stderr_of
 
 local g, body, unsprung = 9.81, 13600, 360
 local spring_x = body * g / 4 / 280e3 -- 0.11912 m compression per spring
@@ -38,7 +31,8 @@ local function with(spring_span, tyre_k, tyre_span, name)
   return vs.vehicle(t)
 end
 local short = with(0.05, 600e3, 0.2, "short springs")
-local said, eq = stderr_of(function() return vs.equilibrium(short, "equal_springs") end)
+-- (not a tail call: the warning names the line of the closure that calls vs.equilibrium)
+local said, eq = stderr_of(function() local e = vs.equilibrium(short, "equal_springs"); return e end)
 T.near(eq.axles[1].spring_deflection, -spring_x, 1e-4, "the spring's static deflection (hand value)")
 T.ok(said:find('"short springs" axle1 spring: the static deflection -0.1191 m is beyond its characteristic\'s data [-0.05, 0.05] m', 1, true),
      "warning names vehicle, axle, component, deflection, range: " .. said)
@@ -46,6 +40,7 @@ T.ok(said:find("axle2 spring", 1, true), "and the other axle")
 T.ok(not said:find("tyre", 1, true), "the tyres are inside their data")
 T.ok(said:find("test_static_range.lua:", 1, true), "at the caller's line")
 T.eq(stderr_of(function() return vs.equilibrium(short, "equal_springs") end), "", "said once")
+T.eq(stderr_of(function() return vs.equilibrium(short, "equilibrium") end), "", "once per vehicle and component, from anywhere")
 
 -- tyres given for 20 mm: the static 58.5 mm is extrapolated (also through vs.simulate)
 local stiff = with(0.3, 600e3, 0.02, "short tyres")
@@ -55,7 +50,8 @@ T.near(x or 0, -tyre_x, 2e-4, "tyre deflection in the warning (hand value " .. s
 T.ok(said:find("vs.simulate:", 1, true) and said:find("[-0.02, 0.02] m", 1, true), "tyre warning with its range: " .. said)
 
 -- and in parallel runs, once each
-said = stderr_of(function() return vs.simulate_many { { short, vs.route.level { length = 20 }, { speed = 20, t_end = 0.2 } } } end)
+local short2 = with(0.05, 600e3, 0.2, "short springs, in parallel")
+said = stderr_of(function() return vs.simulate_many { { short2, vs.route.level { length = 20 }, { speed = 20, t_end = 0.2 } } } end)
 T.ok(said:find("vs.simulate_many:", 1, true) and said:find("axle1 spring", 1, true), "simulate_many warns too")
 
 -- a tyre that would have to squash by its radius (0.6 m) to carry the load: refused

@@ -16,15 +16,7 @@ local function wheelbase(v)
   return sum
 end
 
--- capture what a function writes to stderr
-local function stderr_of(fn)
-  local real, lines = io.stderr, {}
-  io.stderr = { write = function(_, ...) for _, s in ipairs { ... } do lines[#lines + 1] = s end end }
-  local ok, a = pcall(fn)
-  io.stderr = real
-  assert(ok, a)
-  return table.concat(lines), a
-end
+local stderr_of = T.stderr_of
 
 -- ---- the brief's case: Belgian paving at 10 km/h ----------------------------------------
 local L = paving:finish()
@@ -49,7 +41,8 @@ T.near(past[3], (L + 5.25) / speed, 0.011, "last wheel 5.25 m later: inside the 
 T.ok(s.left_profile, "the run says its wheels left the profile")
 
 -- an explicit t_end is kept, and said once when it stops short
-local note, short = stderr_of(function() return vs.simulate(okapi, paving, { speed = 10, t_end = 25 }) end)
+-- (not a tail call: the note names the line of the closure that calls vs.simulate)
+local note, short = stderr_of(function() local r = vs.simulate(okapi, paving, { speed = 10, t_end = 25 }); return r end)
 T.near(short:summary().t_end, 25, 1e-9, "explicit t_end kept")
 T.near(short:summary().distance, speed * 25, 1e-9, "distance 69.4 m")
 T.ok(note:find("t_end = 25 s at 10 km/h covers 69.4 m of the road, which ends at x = 225.2 m", 1, true) ~= nil,

@@ -6,6 +6,7 @@
 -- T.ok(cond, what), T.eq(got, want, what)
 -- T.raises(fn, fragment, what)    fn() must fail with a message containing fragment
 -- T.read(path)                    a file's bytes (nil: cannot open)
+-- T.stderr_of(fn)                 what fn writes to io.stderr, and its result
 -- T.done()                        prints "N passed, M failed" and sets the exit status
 local T = { passed = 0, failed = 0 }
 
@@ -94,6 +95,16 @@ function T.row_table()
     print(string.format("  %-32s %3d rows", "total", self.rows))
   end
   return t
+end
+
+-- What fn writes to io.stderr (warnings and notes), and fn's first result.
+function T.stderr_of(fn)
+  local real, lines = io.stderr, {}
+  io.stderr = { write = function(_, ...) for _, s in ipairs { ... } do lines[#lines + 1] = s end end }
+  local ok, a = pcall(fn)
+  io.stderr = real
+  assert(ok, a)
+  return table.concat(lines), a
 end
 
 -- The bytes of a file, or nil when it cannot be opened.
