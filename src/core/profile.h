@@ -24,10 +24,8 @@ vs_status vs_profile_alloc(vs_profile *p, size_t n, vs_error *err);
 /* Release the arrays and zero the struct (safe on an empty profile). */
 void vs_profile_free(vs_profile *p);
 
-/* Read a free-format text file: one point a line, "x y" or "x,y" (any mix of
- * blanks, tabs and one comma), '#' starts a comment, blank lines ignored.
- * Anything else is an error naming the file and line. (Defined in route.c,
- * beside the spline its points become.) */
+/* Read a two-column text file ("x y", "x,y", "x;y", an optional header):
+ * vs_profile_read_text_opts (profile_text.h) with every option at its default. */
 vs_status vs_profile_read_text(const char *path, vs_profile *out, vs_error *err);
 
 /* The same parser over a buffer in memory; `name` is used in messages. */
