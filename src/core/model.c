@@ -46,7 +46,7 @@ vs_status vs_model_init(vs_model *m, const vs_vehicle *v, const vs_route *route,
 
 /* The wheel force of axle i from its tyre contact (2.21-2.28; the sector
  * model adds the direction φ and the area factor A, docs/theory/sector-tyre.md). */
-static void tyre_force(vs_model *m, int i, double wy, double wqd, vs_axle_state *st)
+static inline __attribute__((always_inline)) void tyre_force(vs_model *m, int i, double wy, double wqd, vs_axle_state *st)
 {
     const vs_tyre *ty = &m->veh.axle[i].tyre;
     vs_tyre_contact c;
@@ -55,8 +55,11 @@ static void tyre_force(vs_model *m, int i, double wy, double wqd, vs_axle_state 
     else if (m->tyre != VS_TYRE_POINT) /* exact, or the sector model on level road */
         vs_tyre_sector(m->route, &m->cursor[i], ty->radius, VS_TYRE_SPOKES, st->wheel_x, wy,
                        st->wheel_vx, wqd, &c);
-    else
-        vs_tyre_point(m->route, &m->cursor[i], ty->radius, st->wheel_x, wy, st->wheel_vx, wqd, &c);
+    else { /* the point follower, inline (vs_tyre_point): the hot case */
+        double h = 0.0, slope = 0.0;
+        int off = m->route ? vs_route_eval_near(m->route, &m->cursor[i], st->wheel_x, &h, &slope) : 0;
+        vs_tyre_point_contact(off, h, slope, ty->radius, wy, st->wheel_vx, wqd, &c);
+    }
     st->off_profile = c.off_profile;
     st->road_height = c.road_height;
     st->road_slope = c.road_slope;
@@ -77,11 +80,36 @@ static void tyre_force(vs_model *m, int i, double wy, double wqd, vs_axle_state 
     st->wheel_force = f < 0.0 ? f : 0.0; /* a tyre pushes, never pulls */
 }
 
-int vs_model_eval(vs_model *m, double t, const double *q, const double *qd, vs_eval *out)
+/* sin and cos of the pitch angle: Taylor series for |θ| <= 0.25 rad (the
+ * first omitted terms, θ^13/13! and θ^14/14!, are below 2.5e-18 there: the
+ * sums are exact to rounding, within an ulp or two of libm's), libm beyond.
+ * Saves the call and its argument reduction in every evaluation. */
+static inline void small_sincos(double x, double *s, double *c)
+{
+    if (fabs(x) <= 0.25) {
+        double x2 = x * x;
+        *s = x + x * x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 +
+             x2 * (-1.0 / 39916800)))));
+        *c = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 +
+             x2 * (-1.0 / 3628800 + x2 * (1.0 / 479001600))))));
+    } else {
+        *s = sin(x);
+        *c = cos(x);
+    }
+}
+
+/* The evaluation, inlined into both callers: in the RK4 stages (state_derivative)
+ * only q̈ is read, so the compiler drops the stores of the per-axle channels
+ * there; vs_model_eval keeps them all. */
+static inline __attribute__((always_inline)) int model_eval(vs_model *m, double t,
+                                                            const double *q, const double *qd,
+                                                            vs_eval *out)
 {
     const vs_vehicle *v = &m->veh;
     const double g = VS_GRAVITY;
-    const double theta = q[1], ct = cos(theta), st_ = sin(theta), thetad = qd[1];
+    const double theta = q[1], thetad = qd[1];
+    double ct, st_;
+    small_sincos(theta, &st_, &ct);
     const double cy = v->cg_h + q[0];          /* (2.7) */
     const double cx = m->speed * t - v->cg_x;  /* (2.8) */
     double body_force = 0.0, body_moment = 0.0;
@@ -165,6 +193,11 @@ int vs_model_eval(vs_model *m, double t, const double *q, const double *qd, vs_e
     return bad_axle;
 }
 
+int vs_model_eval(vs_model *m, double t, const double *q, const double *qd, vs_eval *out)
+{
+    return model_eval(m, t, q, qd, out);
+}
+
 void vs_model_body_point(const double *q, const double *qd, const double *qdd, double xb,
                          double yb, double *z, double *vz, double *az)
 {
@@ -185,7 +218,7 @@ static int state_derivative(vs_model *m, double t, const double *y, double *dy)
 {
     const int n = m->n_dof;
     vs_eval e;
-    int bad = vs_model_eval(m, t, y, y + n, &e);
+    int bad = model_eval(m, t, y, y + n, &e);
     for (int j = 0; j < n; j++) {
         dy[j] = y[n + j];
         dy[n + j] = e.qdd[j];
@@ -197,7 +230,7 @@ int vs_model_rk4_step(vs_model *m, double t, double dt, double *y)
 {
     const int n2 = 2 * m->n_dof;
     double k1[2 * VS_MAX_DOF], k2[2 * VS_MAX_DOF], k3[2 * VS_MAX_DOF], k4[2 * VS_MAX_DOF];
-    double mid[2 * VS_MAX_DOF];
+    double mid[2 * VS_MAX_DOF] = {0}; /* set below; zeroed so GCC sees it set */
     int bad;
     if ((bad = state_derivative(m, t, y, k1)) != 0)
         return bad;

@@ -72,6 +72,24 @@ static double spline_at(const vs_route *r, size_t i, double t)
            (r->y[i + 1] / h - m1 * h / 6) * t;
 }
 
+/* The spline on each interval in power form about its left knot (route.h,
+ * poly): S(t) = y0 + t·((y1 − y0)/h − h·(2·m0 + m1)/6) + t²·m0/2 + t³·(m1 − m0)/(6h),
+ * the same cubic as spline_at, so an evaluation is two Horner sums. */
+static void spline_power_form(vs_route *r)
+{
+    for (size_t i = 0; i + 1 < r->n; i++) {
+        double h = r->x[i + 1] - r->x[i], m0 = r->m[i], m1 = r->m[i + 1];
+        double *c = r->poly + 4 * i;
+        c[0] = r->y[i];
+        c[1] = (r->y[i + 1] - r->y[i]) / h - h * (2.0 * m0 + m1) / 6.0;
+        c[2] = 0.5 * m0;
+        c[3] = (m1 - m0) / (6.0 * h);
+    }
+    double *last = r->poly + 4 * (r->n - 1); /* no interval: never read, but set */
+    last[0] = r->y[r->n - 1];
+    last[1] = last[2] = last[3] = 0.0;
+}
+
 /* How far the spline leaves the data's height range [ymin, ymax] (m, >= 0) and
  * where: its extremes on each interval are at the ends or at the roots of S',
  * a quadratic A t² + B t + C. Points packed far closer than their neighbours
@@ -153,8 +171,9 @@ static vs_status route_build(vs_route **out, const double *x, const double *y, c
         r->y = malloc(n * sizeof *r->y);
         r->m = malloc(n * sizeof *r->m);
         r->top = malloc(n * sizeof *r->top);
+        r->poly = malloc(4 * n * sizeof *r->poly);
     }
-    if (!pts || !r || !r->x || !r->y || !r->m || !r->top) {
+    if (!pts || !r || !r->x || !r->y || !r->m || !r->top || !r->poly) {
         free(pts);
         vs_route_free(r);
         return vs_error_set(err, VS_ERR_MEMORY, "%s: out of memory for %zu points", what, n);
@@ -216,6 +235,7 @@ static vs_status route_build(vs_route **out, const double *x, const double *y, c
         return s;
     }
     spline_overshoot(r);
+    spline_power_form(r);
     if (vs_route_wild(r) && dup == VS_ROUTE_REFUSE) {
         s = vs_error_set(err, VS_ERR_INPUT,
                          "%s: the spline through the points swings to y = %.4g m at x = %.6g, "
@@ -256,6 +276,7 @@ void vs_route_free(vs_route *r)
     free(r->y);
     free(r->m);
     free(r->top);
+    free(r->poly);
     free(r);
 }
 
@@ -335,6 +356,18 @@ int vs_route_eval(const vs_route *r, vs_route_cursor *cursor, double x, double *
     double m0 = r->m[i], m1 = r->m[i + 1], y0 = r->y[i], y1 = r->y[i + 1];
     *height = a * y0 + b * y1 + ((a * a * a - a) * m0 + (b * b * b - b) * m1) * (h * h) / 6.0;
     *slope = (y1 - y0) / h + ((3.0 * b * b - 1.0) * m1 - (3.0 * a * a - 1.0) * m0) * h / 6.0;
+    return 0;
+}
+
+int vs_route_eval_horner(const vs_route *r, vs_route_cursor *cursor, double x, double *height,
+                         double *slope)
+{
+    if (x < r->x[0] || x > r->x[r->n - 1])
+        return vs_route_eval(r, cursor, x, height, slope);
+    size_t i = route_find(r, cursor, x);
+    const double *c = r->poly + 4 * i, t = x - r->x[i];
+    *height = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+    *slope = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3]));
     return 0;
 }
 

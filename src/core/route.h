@@ -22,6 +22,10 @@ typedef struct vs_route {
     double *y;   /* heights, m                               */
     double *m;   /* spline second derivatives at the points  */
     double *top; /* per interval: an upper bound of the spline on it */
+    /* per interval i, the spline as a cubic in t = x − x[i]: height
+     * poly[4i] + t·(poly[4i+1] + t·(poly[4i+2] + t·poly[4i+3])), evaluated by
+     * Horner with no division (vs_route_eval; set up once with the spline) */
+    double *poly;
     size_t nudged; /* how many duplicate abscissas were moved  */
     size_t merged; /* how many repeated points (same x, same height) were dropped */
     double range_min, range_max; /* the data's heights, m */
@@ -76,6 +80,28 @@ static inline double vs_route_end(const vs_route *r) { return r->x[r->n - 1]; }
  * +1 past the end (the level continuation was used). cursor may be NULL. */
 int vs_route_eval(const vs_route *r, vs_route_cursor *cursor, double x,
                   double *height, double *slope);
+
+/* Height and slope at x as vs_route_eval, from the power form (poly) by
+ * Horner: no division, equal to vs_route_eval to rounding (a few ulps). The
+ * point follower's; the sector tyre keeps vs_route_eval, whose root finding
+ * would turn those ulps into changes at its tolerance. */
+int vs_route_eval_horner(const vs_route *r, vs_route_cursor *cursor, double x, double *height,
+                         double *slope);
+
+/* vs_route_eval_horner, inline when x is still in the cursor's interval (the
+ * simulation's usual case: a wheel moves 8 mm per step on a 10-50 mm grid). */
+static inline int vs_route_eval_near(const vs_route *r, vs_route_cursor *cursor, double x,
+                                     double *height, double *slope)
+{
+    size_t i = cursor->i;
+    if (i + 1 < r->n && r->x[i] <= x && x < r->x[i + 1]) {
+        const double *c = r->poly + 4 * i, t = x - r->x[i];
+        *height = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
+        *slope = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3]));
+        return 0;
+    }
+    return vs_route_eval_horner(r, cursor, x, height, slope);
+}
 
 /* Height, slope and curvature (second derivative) at x; as vs_route_eval. */
 int vs_route_eval2(const vs_route *r, vs_route_cursor *cursor, double x, double *height,

@@ -46,22 +46,8 @@ void vs_tyre_point(const vs_route *route, vs_route_cursor *cursor, double r, dou
                    double wy, double vx, double vy, vs_tyre_contact *out)
 {
     double h, slope;
-    out->off_profile = road_at(route, cursor, wx, &h, &slope);
-    out->road_height = h;
-    out->road_slope = slope;
-    double defl = wy - r - h; /* = q + δ^t − h^r (2.22) */
-    if (defl > 0) {
-        vs_tyre_set_airborne(out);
-        return;
-    }
-    out->airborne = 0;
-    out->depth = -defl;
-    out->deflection = defl;
-    out->rate = vy - slope * vx; /* exact: the road point moves with the wheel */
-    out->phi = 0;
-    out->sin_phi = 0;
-    out->cos_phi = 1;
-    out->area = 1;
+    int off = road_at(route, cursor, wx, &h, &slope);
+    vs_tyre_point_contact(off, h, slope, r, wy, vx, vy, out);
 }
 
 double vs_tyre_flat_area(double r, double d)

@@ -31,6 +31,34 @@ typedef struct vs_tyre_contact {
     int off_profile;    /* -1 before the road's start, +1 past its end, 0 on it         */
 } vs_tyre_contact;
 
+/* Sets out to no contact (deflection, rate, φ, depth 0; A = 1); the road
+ * fields are left as they are. */
+void vs_tyre_set_airborne(vs_tyre_contact *out);
+
+/* The point follower's contact (2.21-2.28) from the road height h and slope
+ * under the wheel centre (off_profile as vs_route_eval returned): inline, for
+ * the simulation's inner loop (vs_model_eval) and vs_tyre_point. */
+static inline void vs_tyre_point_contact(int off_profile, double h, double slope, double r,
+                                         double wy, double vx, double vy, vs_tyre_contact *out)
+{
+    out->off_profile = off_profile;
+    out->road_height = h;
+    out->road_slope = slope;
+    double defl = wy - r - h; /* = q + δ^t − h^r (2.22) */
+    if (defl > 0) {
+        vs_tyre_set_airborne(out);
+        return;
+    }
+    out->airborne = 0;
+    out->depth = -defl;
+    out->deflection = defl;
+    out->rate = vy - slope * vx; /* exact: the road point moves with the wheel */
+    out->phi = 0;
+    out->sin_phi = 0;
+    out->cos_phi = 1;
+    out->area = 1;
+}
+
 /* Point follower (2.21-2.28): wheel centre (wx, wy) moving at (vx, vy), tyre
  * radius r. A NULL route is level road at height 0. */
 void vs_tyre_point(const vs_route *route, vs_route_cursor *cursor, double r, double wx,
@@ -68,10 +96,6 @@ void vs_tyre_sector_geometry(const vs_route *route, vs_route_cursor *cursor, dou
 /* The contact of a geometry for a centre moving at (vx, vy). */
 void vs_tyre_contact_from_geometry(const vs_tyre_geometry *g, double vx, double vy,
                                    vs_tyre_contact *out);
-
-/* Sets out to no contact (deflection, rate, φ, depth 0; A = 1); the road
- * fields are left as they are. */
-void vs_tyre_set_airborne(vs_tyre_contact *out);
 
 /* Area cut from a circle of radius r by flat ground at depth d (0 <= d <= 2r),
  * and its inverse: the depth that cuts area a (0 <= a <= πr²). */
