@@ -228,12 +228,23 @@ static int state_derivative(vs_model *m, double t, const double *y, double *dy)
 
 int vs_model_rk4_step(vs_model *m, double t, double dt, double *y)
 {
+    return vs_model_rk4_step_from(m, t, dt, y, NULL);
+}
+
+int vs_model_rk4_step_from(vs_model *m, double t, double dt, double *y, const vs_eval *first)
+{
     const int n2 = 2 * m->n_dof;
     double k1[2 * VS_MAX_DOF], k2[2 * VS_MAX_DOF], k3[2 * VS_MAX_DOF], k4[2 * VS_MAX_DOF];
     double mid[2 * VS_MAX_DOF] = {0}; /* set below; zeroed so GCC sees it set */
     int bad;
-    if ((bad = state_derivative(m, t, y, k1)) != 0)
+    if (first) { /* the caller's evaluation at (t, y): the same k1, not computed twice */
+        for (int j = 0; j < m->n_dof; j++) {
+            k1[j] = y[m->n_dof + j];
+            k1[m->n_dof + j] = first->qdd[j];
+        }
+    } else if ((bad = state_derivative(m, t, y, k1)) != 0) {
         return bad;
+    }
     for (int j = 0; j < n2; j++) mid[j] = y[j] + 0.5 * dt * k1[j];
     if ((bad = state_derivative(m, t + 0.5 * dt, mid, k2)) != 0)
         return bad;

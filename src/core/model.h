@@ -95,4 +95,9 @@ void vs_model_point_body(const vs_model *m, int k, double *xb, double *yb);
  * vs_model_eval returned at the first stage that failed (0 on success). */
 int vs_model_rk4_step(vs_model *m, double t, double dt, double *y);
 
+/* vs_model_rk4_step with its first stage taken from `first`, what
+ * vs_model_eval returned (0) at exactly this t and y (an output instant's
+ * evaluation, reused); first == NULL evaluates it. */
+int vs_model_rk4_step_from(vs_model *m, double t, double dt, double *y, const vs_eval *first);
+
 #endif

@@ -97,7 +97,11 @@ void vs_channel_values(const vs_model *m, double t, const double *y, const vs_ev
     for (int i = 0; i < m->n_axles; i++) {
         const vs_axle_state *s = &e->axle[i];
         PUT(s->phi);
-        PUT(vs_tyre_area_factor(m->veh.axle[i].tyre.radius, s->tyre_deflection, s->tyre_depth));
+        /* the point follower's depth is its deflection: a ratio of two equal
+         * areas, 1 exactly, without their four atan2 calls */
+        PUT(s->tyre_depth == -s->tyre_deflection
+                ? 1.0
+                : vs_tyre_area_factor(m->veh.axle[i].tyre.radius, s->tyre_deflection, s->tyre_depth));
     }
 #undef PUT
 }
@@ -307,7 +311,8 @@ vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_o
                 break;
             }
             memcpy(last_good, y, sizeof y);
-            bad = vs_model_rk4_step(&m, (double)step * dt, dt, y);
+            /* the first step after an output instant starts from its evaluation e */
+            bad = vs_model_rk4_step_from(&m, (double)step * dt, dt, y, sub == 0 ? &e : NULL);
             int bad_dof = -1;
             for (int j = 0; j < 2 * n && bad_dof < 0; j++)
                 if (!isfinite(y[j]))
