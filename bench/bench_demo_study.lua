@@ -7,22 +7,15 @@ local vehicle = vs.vehicle.load(vs.data_dir .. "/vehicles/demo4x4.lua")
 local out = os.tmpname()
 os.remove(out)
 local which = arg and arg[1] or "both"
-local function variables(n)
-  if n == 2 then
-    return { { links = { 24, 25, 26, 87, 88, 89 }, min = 0.12, max = 5 },
-             { links = { 27, 28, 29, 90, 91, 92 }, min = 0.12, max = 5 } }
-  end
-  local vars = { { links = { 12, 13, 14, 15, 16, 17, 75, 76, 77, 78, 79, 80 }, min = 0.12, max = 5 } }
-  for i = 1, 6 do vars[i + 1] = { links = { 23 + i, 86 + i }, min = 0.12, max = 5 } end
-  return vars
-end
+-- the demo studies' variables, scenarios and criteria: bench/lib/demo_studies.lua
+local here = debug.getinfo(1, "S").source:match "^@(.*)/[^/]*$" or "bench"
+local demo_studies = dofile(here .. "/lib/demo_studies.lua")
 local function study(n, workers, dir)
   local t0 = vs.wall_clock()
   local best = vs.optimise {
     vehicle = vehicle, workers = workers, progress = false, output = dir,
-    scenarios = { { route = "belgian_paving", speed = 30 } },
-    variables = variables(n),
-    criteria = { { numbers = { 1, 2, 3, 4 }, weight = 0.25, abs = true } },
+    scenarios = demo_studies.scenarios, variables = demo_studies.variables(n),
+    criteria = demo_studies.criteria,
   }
   return best, vs.wall_clock() - t0
 end

@@ -23,18 +23,11 @@ local tmp = os.tmpname()
 os.remove(tmp)
 
 local demo = vs.vehicle.load(vs.data_dir .. "/vehicles/demo4x4.lua")
-local belgian30 = { { route = "belgian_paving", speed = 30 } }
-local mean_vdv = { { numbers = { 1, 2, 3, 4 }, weight = 0.25, abs = true } }
-
-local function demo_variables(n)
-  if n == 2 then
-    return { { links = { 24, 25, 26, 87, 88, 89 }, min = 0.12, max = 5 },
-             { links = { 27, 28, 29, 90, 91, 92 }, min = 0.12, max = 5 } }
-  end
-  local vars = { { links = { 12, 13, 14, 15, 16, 17, 75, 76, 77, 78, 79, 80 }, min = 0.12, max = 5 } }
-  for i = 1, 6 do vars[i + 1] = { links = { 23 + i, 86 + i }, min = 0.12, max = 5 } end
-  return vars
-end
+-- the demo studies' variables, scenarios and criteria: bench/lib/demo_studies.lua
+local here = debug.getinfo(1, "S").source:match "^@(.*)/[^/]*$" or "bench"
+local demo_studies = dofile(here .. "/lib/demo_studies.lua")
+local belgian30, mean_vdv, demo_variables = demo_studies.scenarios, demo_studies.criteria,
+  demo_studies.variables
 
 local studies = {
   ["2"] = function() return { vehicle = demo, variables = demo_variables(2), scenarios = belgian30, criteria = mean_vdv } end,
