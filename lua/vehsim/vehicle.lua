@@ -19,6 +19,11 @@
 -- `characteristic = vs.characteristic{…}` in its table, or (shorthand, defaults for
 -- ratio/count/initial) as the characteristic object itself: `damper = ch`.
 --
+-- Every field, its default, unit and legacy number is a row of the core's field table
+-- (src/core/vehicle_schema.c), here M.fields = vs.vehicle.fields: the allowed keys, the
+-- defaults, the property proxies, v:parameters(), v:save and the units below are read
+-- from it, not listed.
+--
 -- Checks: this file walks the table, refuses unknown fields (with a suggestion), wrong
 -- types, missing required fields and non-integer counts, fills in the defaults and hands
 -- a canonical table (every field present, characteristics as x/c) to the C constructor
@@ -42,6 +47,44 @@ local sandbox = require "vehsim.sandbox"
 local C = core.vehicle
 
 local M = {}
+
+-- The field table of the core (vehicle_schema.c): every list of fields below is
+-- read from it — allowed keys, defaults, units, proxies, parameter paths.
+M.fields = C.fields
+
+-- keys[scope][group] = { key = true }: the keys allowed in the table at `group`
+-- ("" the axle table itself, "spring", "tyre.stiffness") of a scope; a group
+-- holding a characteristic (x, c) also takes `characteristic`.
+local KEYS = { vehicle = {}, axle = {}, point = {} }
+local FIELD = {} -- "axle*.spring.ratio" and "spring.ratio" (below its scope) -> the row
+for _, f in ipairs(M.fields) do
+  FIELD[f.path] = f
+  if f.scope == "axle" then FIELD[f.field] = f end
+  local group = ""
+  for key in f.field:gmatch "[^.]+" do
+    local keys = KEYS[f.scope][group] or {}
+    KEYS[f.scope][group] = keys
+    keys[key] = true
+    group = group == "" and key or group .. "." .. key
+  end
+  if f.kind == "six" then KEYS[f.scope][f.field:match "^(.*)%."].characteristic = true end
+end
+KEYS.vehicle[""].points, KEYS.vehicle[""].axles = true, true
+
+local function default_of(field) return FIELD[field].default end
+
+-- LEAVES[scope][group]: the numbers (real, count) directly in a table of the file,
+-- { key =, field = the row }, in the table's order
+local LEAVES = { vehicle = {}, axle = {}, point = {} }
+for _, f in ipairs(M.fields) do
+  if f.kind == "real" or f.kind == "count" then
+    local group, key = f.field:match "^(.*)%.([^.]*)$"
+    if not group then group, key = "", f.field end
+    local list = LEAVES[f.scope][group] or {}
+    LEAVES[f.scope][group] = list
+    list[#list + 1] = { key = key, field = f }
+  end
+end
 
 -- ---- messages ----------------------------------------------------------------------
 
@@ -138,8 +181,8 @@ local function number(t, key, path, default)
   return x
 end
 
-local function count(t, key, path)
-  local x = number(t, key, path, 1)
+local function count(t, key, path, default)
+  local x = number(t, key, path, default)
   if not (x >= 1 and x <= 1e6 and x == math.floor(x)) then
     fail("%s = %s must be a positive integer", join(path, key), tostring(x))
   end
@@ -177,62 +220,135 @@ local function xc_of(t, path)
   return six(t, "x", path), six(t, "c", path)
 end
 
-local CHARAC_FIELDS = { x = true, c = true, characteristic = true }
+-- TREE[scope]: the tables of a vehicle file as the field table orders them, a node
+-- { key =, field = row } (a value) or { key =, children = { nodes... } } (a table)
+local TREE = { vehicle = { children = {} }, axle = { children = {} }, point = { children = {} } }
+for _, f in ipairs(M.fields) do
+  local node, keys = TREE[f.scope], {}
+  for key in f.field:gmatch "[^.]+" do keys[#keys + 1] = key end
+  for i = 1, #keys - 1 do
+    local child
+    for _, c in ipairs(node.children) do if c.key == keys[i] and c.children then child = c end end
+    if not child then
+      child = { key = keys[i], children = {} }
+      node.children[#node.children + 1] = child
+    end
+    node = child
+  end
+  node.children[#node.children + 1] = { key = keys[#keys], field = f }
+end
 
--- tyre.stiffness / tyre.damping: a characteristic object or { x, c }
-local function charac(value, path, required)
+-- a table of plain values only (cg, arm, a point) goes on one line
+local function flat(node)
+  for _, c in ipairs(node.children) do
+    if c.children or c.field.kind == "six" then return false end
+  end
+  return true
+end
+
+-- every number of `group` (of `scope`) from table t into out, with its default
+-- (axle: the 1-based axle; a field from a later axle on is left out)
+local function leaves(t, scope, group, path, out, axle)
+  for _, leaf in ipairs(LEAVES[scope][group] or {}) do
+    local f = leaf.field
+    if (f.first_axle or 1) <= (axle or 1) and out[leaf.key] == nil then
+      if f.kind == "count" then out[leaf.key] = count(t, leaf.key, path, f.default)
+      else out[leaf.key] = number(t, leaf.key, path, f.default) end
+    end
+  end
+  return out
+end
+
+
+-- tyre.stiffness / tyre.damping (`group`): a characteristic object or { x, c }
+local function charac(value, path, required, group)
   if value == nil then
     if required then fail("%s: missing (required)", path) end
     return { x = ZERO.x, c = ZERO.c }
   end
   if is_characteristic(value) then return { x = value.x, c = value.c } end
-  check_fields(want_table(value, path), path, CHARAC_FIELDS)
+  check_fields(want_table(value, path), path, KEYS.axle[group])
   local x, c = xc_of(value, path)
   return { x = x, c = c }
 end
 
-local ELEMENT_FIELDS = { ratio = true, count = true, initial = true, x = true, c = true,
-                         characteristic = true }
-local DAMPER_FIELDS = { ratio = true, count = true, x = true, c = true, characteristic = true }
 
--- a spring, damper or bump stop
-local function element(value, path, has_initial, required)
-  local e = { ratio = 1, count = 1, initial = has_initial and 0 or nil }
+-- a spring, damper or bump stop: `key` its table in the axle ("damper")
+local function element(value, path, key, required)
+  local e
   if value == nil then
     if required then fail("%s: missing (required)", path) end
+    e = leaves({}, "axle", key, path, {})
     e.x, e.c = ZERO.x, ZERO.c
   elseif is_characteristic(value) then
+    e = leaves({}, "axle", key, path, {})
     e.x, e.c = value.x, value.c
   else
-    check_fields(want_table(value, path), path, has_initial and ELEMENT_FIELDS or DAMPER_FIELDS)
-    e.ratio = number(value, "ratio", path, 1)
-    e.count = count(value, "count", path)
-    if has_initial then e.initial = number(value, "initial", path, 0) end
+    check_fields(want_table(value, path), path, KEYS.axle[key])
+    e = leaves(value, "axle", key, path, {})
     e.x, e.c = xc_of(value, path)
   end
   return e
 end
 
-local TYRE_FIELDS = { radius = true, initial = true, count = true, stiffness = true, damping = true }
 
-local function tyre(value, path)
-  if value == nil then fail("%s: missing (required)", path) end
-  check_fields(want_table(value, path), path, TYRE_FIELDS)
-  return { radius = number(value, "radius", path), initial = number(value, "initial", path),
-           count = count(value, "count", path),
-           stiffness = charac(value.stiffness, path .. ".stiffness", true),
-           damping = charac(value.damping, path .. ".damping", false) }
+-- a table of the axle that holds characteristics but is not one (tyre)
+local function holder(value, path, group, required)
+  if value == nil then
+    if required then fail("%s: missing (required)", path) end
+    return leaves({}, "axle", group, path, {})
+  end
+  check_fields(want_table(value, path), path, KEYS.axle[group])
+  return leaves(value, "axle", group, path, {})
 end
 
-local AXLE_FIELDS = { unsprung_mass = true, spacing = true, arm = true, spring = true,
-                      damper = true, bumpstop = true, tyre = true }
-local ARM_FIELDS = { d = true, e = true }
+local function required_of(node) -- a component is required when a field of it is
+  for _, c in ipairs(node.children) do
+    if (c.field and c.field.required) or (c.children and required_of(c)) then return true end
+  end
+  return false
+end
+
+local function has_six(node)
+  for _, c in ipairs(node.children) do if c.field and c.field.kind == "six" then return true end end
+  return false
+end
+
+-- the tables of an axle (arm, spring, damper, bumpstop, tyre) in the field table's order:
+-- plain values (arm), a component with a characteristic, or a holder of characteristics
+local function components(t, node, path, group, out)
+  for _, c in ipairs(node.children) do
+    if c.children then
+      local p, g = path .. "." .. c.key, group == "" and c.key or group .. "." .. c.key
+      if flat(c) then
+        if t[c.key] == nil then
+          local keys = {}
+          for _, leaf in ipairs(c.children) do keys[#keys + 1] = leaf.key .. " = …" end
+          fail("%s: missing (required: %s = { %s })", p, c.key, table.concat(keys, ", "))
+        end
+        local value = want_table(t[c.key], p)
+        check_fields(value, p, KEYS.axle[g])
+        out[c.key] = leaves(value, "axle", g, p, {})
+      elseif has_six(c) and group == "" then
+        out[c.key] = element(t[c.key], p, g, required_of(c))
+      elseif has_six(c) then
+        out[c.key] = charac(t[c.key], p, required_of(c), g)
+      else
+        local value = holder(t[c.key], p, g, required_of(c))
+        out[c.key] = components(t[c.key] or {}, c, p, g, value)
+      end
+    end
+  end
+  return out
+end
+
+local AXLE_FIELDS = KEYS.axle[""]
 
 local function axle(t, i)
   local path = "axle" .. i
   check_fields(want_table(t, path), path, AXLE_FIELDS)
   local a = { unsprung_mass = number(t, "unsprung_mass", path) }
-  if i == 1 and t.spacing ~= nil then
+  if i < FIELD.spacing.first_axle and t.spacing ~= nil then
     fail("axle1.spacing = %s: the front axle has no spacing (spacing is the distance from the "
          .. "previous axle)", tostring(t.spacing))
   elseif i > 1 then
@@ -242,18 +358,11 @@ local function axle(t, i)
     end
     a.spacing = number(t, "spacing", path)
   end
-  if t.arm == nil then fail("%s.arm: missing (required: arm = { d = …, e = … })", path) end
-  local arm = want_table(t.arm, path .. ".arm")
-  check_fields(arm, path .. ".arm", ARM_FIELDS)
-  a.arm = { d = number(arm, "d", path .. ".arm"), e = number(arm, "e", path .. ".arm") }
-  a.spring = element(t.spring, path .. ".spring", true, true)
-  a.damper = element(t.damper, path .. ".damper", false, false)
-  a.bumpstop = element(t.bumpstop, path .. ".bumpstop", true, false)
-  a.tyre = tyre(t.tyre, path .. ".tyre")
-  return a
+  leaves(t, "axle", "", path, a, i)
+  return components(t, TREE.axle, path, "", a)
 end
 
-local POINT_FIELDS = { name = true, x = true, h = true }
+local POINT_FIELDS = KEYS.point[""]
 
 local function point(t, i)
   local path = string.format("points[%d]", i)
@@ -264,7 +373,7 @@ local function point(t, i)
     fail("%s.name = %q: a point name is a word (letters, digits, _), used in paths like "
          .. "points.NAME.x and channels like NAME.az", path, name)
   end
-  return { name = name, x = number(t, "x", path), h = number(t, "h", path) }
+  return leaves(t, "point", "", path, { name = name })
 end
 
 -- a sequence: keys 1..#t only
@@ -278,15 +387,15 @@ local function list(t, path)
   return t
 end
 
-local VEHICLE_FIELDS = { name = true, body = true, points = true, axles = true }
-local BODY_FIELDS = { mass = true, pitch_inertia = true, cg = true }
-local CG_FIELDS = { x = true, h = true }
+local VEHICLE_FIELDS = KEYS.vehicle[""]
+local BODY_FIELDS = KEYS.vehicle.body
+local CG_FIELDS = KEYS.vehicle["body.cg"]
 
 -- Check names and types, fill in the defaults: the canonical table l_vehicle.c reads.
 local function normalize(t)
   if type(t) ~= "table" then fail("vehicle: expected a table, got %s", type_name(t)) end
   check_fields(t, "", VEHICLE_FIELDS)
-  local name = t.name == nil and "unnamed" or t.name
+  local name = t.name == nil and default_of "name" or t.name
   if type(name) ~= "string" then fail("name: expected a string, got %s", type_name(name)) end
   if t.body == nil then fail("body: missing (required: body = { mass, pitch_inertia, cg })") end
   local body = want_table(t.body, "body")
@@ -296,11 +405,10 @@ local function normalize(t)
   check_fields(cg, "body.cg", CG_FIELDS)
   local out = {
     name = name,
-    body = { mass = number(body, "mass", "body"),
-             pitch_inertia = number(body, "pitch_inertia", "body"),
-             cg = { x = number(cg, "x", "body.cg"), h = number(cg, "h", "body.cg") } },
+    body = leaves(body, "vehicle", "body", "body", {}),
     points = {}, axles = {},
   }
+  out.body.cg = leaves(cg, "vehicle", "body.cg", "body.cg", {})
   if t.axles == nil then fail("axles: missing (required: 2 to 4 axles, front first)") end
   local axles = list(t.axles, "axles")
   if #axles < 2 or #axles > 4 then fail("axles: %d axles, a vehicle has 2 to 4", #axles) end
@@ -342,20 +450,21 @@ end
 -- ---- property proxies -------------------------------------------------------------
 
 -- Field kinds: "param" (a number of the registry), "array" (x or c: six of them),
--- "charac" (a characteristic object), "string", or a nested spec (a table).
-local CHARAC = { x = "array", c = "array", characteristic = "charac" }
-local ELEMENT = { ratio = "param", count = "param", initial = "param", x = "array",
-                  c = "array", characteristic = "charac" }
-local DAMPER = { ratio = "param", count = "param", x = "array", c = "array",
-                 characteristic = "charac" }
-local SPEC = {
-  body = { mass = "param", pitch_inertia = "param", cg = { x = "param", h = "param" } },
-  axle = { unsprung_mass = "param", spacing = "param", arm = { d = "param", e = "param" },
-           spring = ELEMENT, damper = DAMPER, bumpstop = ELEMENT,
-           tyre = { radius = "param", initial = "param", count = "param",
-                    stiffness = CHARAC, damping = CHARAC } },
-  point = { name = "string", x = "param", h = "param" },
-}
+-- "charac" (a characteristic object), "string", or a nested spec (a table), built
+-- from the field table: SPEC.vehicle.body, SPEC.axle, SPEC.point.
+local KIND = { real = "param", count = "param", six = "array", text = "string" }
+local SPEC = { vehicle = {}, axle = {}, point = {} }
+for _, f in ipairs(M.fields) do
+  local node, keys = SPEC[f.scope], {}
+  for key in f.field:gmatch "[^.]+" do keys[#keys + 1] = key end
+  for i = 1, #keys - 1 do
+    node[keys[i]] = node[keys[i]] or {}
+    node = node[keys[i]]
+  end
+  node[keys[#keys]] = KIND[f.kind]
+  if f.kind == "six" then node.characteristic = "charac" end
+end
+SPEC.body = SPEC.vehicle.body
 
 local function at(t, keys) -- t[keys[1]][keys[2]]...
   for _, k in ipairs(keys) do t = t[k] end
@@ -479,7 +588,7 @@ local function list_proxy(v, key, what)
   })
 end
 
-local ROOT = { name = "string", body = SPEC.body, axles = "axles", points = "points" }
+local ROOT = { name = SPEC.vehicle.name, body = SPEC.body, axles = "axles", points = "points" }
 
 local mt = C.metatable
 local methods = mt.methods
@@ -502,28 +611,29 @@ end
 
 -- ---- parameters ----------------------------------------------------------------------
 
--- every registry path of v, in the order of the vehicle file
+-- every registry path of v, in the order of the field table (that of the vehicle file)
 local function parameter_paths(v)
-  local paths = { "body.mass", "body.pitch_inertia", "body.cg.x", "body.cg.h" }
-  local function add(p) paths[#paths + 1] = p end
-  for i = 1, v:n_axles() do
-    local a = "axle" .. i .. "."
-    add(a .. "unsprung_mass")
-    if i > 1 then add(a .. "spacing") end
-    add(a .. "arm.d"); add(a .. "arm.e")
-    for _, e in ipairs { "spring", "damper", "bumpstop" } do
-      add(a .. e .. ".ratio"); add(a .. e .. ".count")
-      if e ~= "damper" then add(a .. e .. ".initial") end
-      for _, xc in ipairs { "x", "c" } do for j = 1, 6 do add(a .. e .. "." .. xc .. j) end end
-    end
-    add(a .. "tyre.radius"); add(a .. "tyre.initial"); add(a .. "tyre.count")
-    for _, ch in ipairs { "stiffness", "damping" } do
-      for _, xc in ipairs { "x", "c" } do for j = 1, 6 do add(a .. "tyre." .. ch .. "." .. xc .. j) end end
+  local paths = {}
+  local function add(prefix, f)
+    if f.kind == "six" then
+      for j = 1, 6 do paths[#paths + 1] = prefix .. f.field .. j end
+    elseif f.kind ~= "text" then
+      paths[#paths + 1] = prefix .. f.field
     end
   end
-  for _, p in ipairs(v:table().points or {}) do
-    add("points." .. p.name .. ".x"); add("points." .. p.name .. ".h")
+  local function each(scope, prefixes)
+    for _, prefix in ipairs(prefixes) do
+      for _, f in ipairs(M.fields) do
+        if f.scope == scope and (f.first_axle or 1) <= prefix.axle then add(prefix.text, f) end
+      end
+    end
   end
+  each("vehicle", { { text = "", axle = 1 } })
+  local axles, points = {}, {}
+  for i = 1, v:n_axles() do axles[i] = { text = "axle" .. i .. ".", axle = i } end
+  for i, p in ipairs(v:table().points or {}) do points[i] = { text = "points." .. p.name .. ".", axle = 1 } end
+  each("axle", axles)
+  each("point", points)
   return paths
 end
 
@@ -562,64 +672,68 @@ function serialize(value) -- the local declared above
   return "{ " .. table.concat(parts, ", ") .. " }"
 end
 
-local UNITS = { spring = { "m", "N/m" }, damper = { "m/s", "N·s/m" }, bumpstop = { "m", "N/m" },
-                stiffness = { "m", "N/m" }, damping = { "m/s", "N·s/m" } }
+-- the units of x and c of a characteristic ("spring", "tyre.stiffness")
+local function units(group) return FIELD[group .. ".x"].unit, FIELD[group .. ".c"].unit end
+
+local function value_text(f, x)
+  if f.kind == "text" then return string.format("%q", x) end
+  return f.kind == "six" and serialize(x) or format_number(x)
+end
+
+local function comment(text) return text ~= "" and "  -- " .. text or "" end
+
+local function units_of(node) -- "m", or "kg, m"
+  local seen, list = {}, {}
+  for _, c in ipairs(node.children) do
+    local u = c.field and c.field.unit or ""
+    if u ~= "" and not seen[u] then seen[u], list[#list + 1] = true, u end
+  end
+  return table.concat(list, ", ")
+end
+
+local function inline(node, t) -- "{ x = 1.2, h = 1.1 }"
+  local parts = {}
+  for _, c in ipairs(node.children) do
+    if t[c.key] ~= nil then parts[#parts + 1] = c.key .. " = " .. value_text(c.field, t[c.key]) end
+  end
+  return "{ " .. table.concat(parts, ", ") .. " }"
+end
+
+-- the fields of `node` from table t, one a line with its unit; absent components are left out
+local function write_node(line, node, t, indent)
+  for _, c in ipairs(node.children) do
+    local x = t[c.key]
+    if x ~= nil and c.field then
+      local f = c.field
+      line(indent, "%s = %s,%s", c.key, value_text(f, x),
+           comment(f.kind == "six" and f.unit or f.unit == "" and f.description or f.unit .. ": " .. f.description))
+    elseif x ~= nil and flat(c) then
+      line(indent, "%s = %s,%s", c.key, inline(c, x), comment(units_of(c)))
+    elseif x ~= nil then
+      line(indent, "%s = {", c.key)
+      write_node(line, c, x, indent + 1)
+      line(indent, "},")
+    end
+  end
+end
 
 local function vehicle_file(v)
   local t = v:table()
   local out = {}
   local function line(indent, fmt, ...) out[#out + 1] = string.rep("  ", indent) .. string.format(fmt, ...) end
-  local n = format_number
-  local function xc(indent, c, kind)
-    line(indent, "x = %s,  -- %s", serialize(c.x), UNITS[kind][1])
-    line(indent, "c = %s,  -- %s", serialize(c.c), UNITS[kind][2])
-  end
-  local function element(key, e)
-    if not e then return end
-    line(3, "%s = {", key)
-    if e.initial then
-      line(4, "ratio = %s, count = %d, initial = %s,  -- initial deflection (m)", n(e.ratio), e.count, n(e.initial))
-    else
-      line(4, "ratio = %s, count = %d,", n(e.ratio), e.count)
-    end
-    xc(4, e, key)
-    line(3, "},")
-  end
   line(0, "-- vehicle file written by vehsim %s; read it with vs.vehicle.load(path)", core.version)
   line(0, "-- SI units; x behind the front axle, h above the ground (docs/vehicles.md, docs/theory/model.md)")
   line(0, "return {")
-  line(1, "name = %q,", t.name)
-  line(1, "body = {")
-  line(2, "mass = %s,  -- kg (sprung)", n(t.body.mass))
-  line(2, "pitch_inertia = %s,  -- kg·m² about the CG", n(t.body.pitch_inertia))
-  line(2, "cg = { x = %s, h = %s },  -- m", n(t.body.cg.x), n(t.body.cg.h))
-  line(1, "},")
+  write_node(line, TREE.vehicle, t, 1)
   if t.points then
-    line(1, "points = {  -- measuring points (m)")
-    for _, p in ipairs(t.points) do line(2, "{ name = %q, x = %s, h = %s },", p.name, n(p.x), n(p.h)) end
+    line(1, "points = {  -- measuring points")
+    for _, p in ipairs(t.points) do line(2, "%s,%s", inline(TREE.point, p), comment(units_of(TREE.point))) end
     line(1, "},")
   end
   line(1, "axles = {")
   for i, a in ipairs(t.axles) do
     line(2, "{  -- axle %d%s", i, i == 1 and " (front)" or "")
-    line(3, "unsprung_mass = %s,  -- kg", n(a.unsprung_mass))
-    if a.spacing then line(3, "spacing = %s,  -- m from axle %d", n(a.spacing), i - 1) end
-    line(3, "arm = { d = %s, e = %s },  -- m: equivalent arm length (> 0 trailing), pivot above the wheel centre",
-         n(a.arm.d), n(a.arm.e))
-    element("spring", a.spring)
-    element("damper", a.damper)
-    element("bumpstop", a.bumpstop)
-    line(3, "tyre = {")
-    line(4, "radius = %s, initial = %s, count = %d,  -- m; initial: static deflection (m, <= 0)",
-         n(a.tyre.radius), n(a.tyre.initial), a.tyre.count)
-    for _, key in ipairs { "stiffness", "damping" } do
-      if a.tyre[key] then
-        line(4, "%s = {", key)
-        xc(5, a.tyre[key], key)
-        line(4, "},")
-      end
-    end
-    line(3, "},")
+    write_node(line, TREE.axle, a, 3)
     line(2, "},")
   end
   line(1, "},")
@@ -668,7 +782,8 @@ local function describe_element(key, e)
   if not e or is_zero(e.c) then return label .. "absent" end
   local s = string.format("%s%d × ratio %s", label, e.count, g(e.ratio))
   if e.initial then s = s .. string.format(", initial %s m", g(e.initial)) end
-  return s .. string.format(", x %s..%s %s, %s", g(e.x[1]), g(e.x[6]), UNITS[key][1], slopes(e.c, UNITS[key][2]))
+  local ux, uc = units(key)
+  return s .. string.format(", x %s..%s %s, %s", g(e.x[1]), g(e.x[6]), ux, slopes(e.c, uc))
 end
 
 mt.__tostring = function(v)
@@ -694,8 +809,8 @@ mt.__tostring = function(v)
     line("%s", describe_element("bumpstop", a.bumpstop))
     local ty = a.tyre
     line("    tyre      %d × radius %s m, initial %s m, stiffness %s, damping %s", ty.count,
-         g(ty.radius), g(ty.initial), slopes(ty.stiffness.c, "N/m"),
-         ty.damping and slopes(ty.damping.c, "N·s/m") or "absent")
+         g(ty.radius), g(ty.initial), slopes(ty.stiffness.c, FIELD["tyre.stiffness.c"].unit),
+         ty.damping and slopes(ty.damping.c, FIELD["tyre.damping.c"].unit) or "absent")
   end
   local points = {}
   for _, p in ipairs(t.points or {}) do
