@@ -98,7 +98,7 @@ static void interrupt_hook(lua_State *L, lua_Debug *ar)
 {
     (void)ar;
     lua_sethook(L, NULL, 0, 0);
-    vs_lua_error(L, "interrupted"); /* at the user's line, as vehsim's own errors */
+    vs_lua_error_as(L, "interrupted", NULL, "interrupted"); /* an error value at the user's line */
 }
 
 static void on_sigint(int sig)
@@ -139,10 +139,11 @@ static void on_sigterm(int sig)
 static int message_handler(lua_State *L)
 {
     const char *msg = lua_tostring(L, 1);
-    if (!msg) {
+    if (!msg) { /* vehsim's error values print as their one line (tostring) */
         if (luaL_callmeta(L, 1, "__tostring") && lua_type(L, -1) == LUA_TSTRING)
-            return 1;
-        msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
+            msg = lua_tostring(L, -1);
+        else
+            msg = lua_pushfstring(L, "(error object is a %s value)", luaL_typename(L, 1));
     }
     const char *tb = getenv("VEHSIM_TRACEBACK");
     if (tb && *tb && strcmp(tb, "0") != 0)
@@ -169,7 +170,7 @@ static int protected_call(lua_State *L, int nargs, int nresults)
 static int report(lua_State *L, int status)
 {
     if (status != LUA_OK) {
-        const char *msg = lua_tostring(L, -1);
+        const char *msg = lua_tostring(L, -1); /* the message handler's string */
         fprintf(stderr, "%s\n", msg ? msg : "(error without a message)");
         fflush(stderr);
         lua_pop(L, 1);

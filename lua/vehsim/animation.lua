@@ -112,10 +112,10 @@ end
 function M.load_geometry(path)
   if type(path) ~= "string" then util.fail("vs.animation.load_geometry: path must be a string") end
   -- an outline is data written by others: read in the same sandbox as vehicle files
-  local ok, g = sandbox.load(path, "outline file")
-  if not ok then util.fail("vs.animation.load_geometry: %s", g) end
+  local ok, g, class = sandbox.load(path, "outline file")
+  if not ok then util.fail_as(class, nil, "vs.animation.load_geometry: %s", g) end
   local ok2, e2 = pcall(M.check_geometry, g, path)
-  if not ok2 then util.fail("vs.animation.load_geometry: %s", util.message(e2)) end
+  if not ok2 then util.reraise(e2, "vs.animation.load_geometry: %s", util.message(e2)) end
   return g
 end
 
@@ -300,7 +300,6 @@ end
 
 -- ---- vs.animate --------------------------------------------------------------------------------------
 
-local function is_run(x) local mt = getmetatable(x); return mt and mt.__name == "vehsim.run" end
 
 local function fail(fmt, ...) util.fail("vs.animate: " .. fmt, ...) end
 
@@ -315,7 +314,7 @@ end
 
 function M.frame_geometry(run, k, opts)
   opts = opts or {}
-  if not is_run(run) then util.fail("vs.animation.frame_geometry: run must be a simulation run") end
+  if not util.is(run, "run") then util.fail("vs.animation.frame_geometry: run must be a simulation run") end
   if math.type(k) ~= "integer" or k < 1 or k > run:count() then
     util.fail("vs.animation.frame_geometry: k = %s must be an output instant 1..%d", tostring(k), run:count())
   end
@@ -328,7 +327,7 @@ function M.frame_geometry(run, k, opts)
 end
 
 function M.animate(run, file, opts)
-  if not is_run(run) then fail("run must be a simulation run") end
+  if not util.is(run, "run") then fail("run must be a simulation run") end
   if type(file) ~= "string" then fail("file must be a .gif or .png path") end
   local ext = file:match "%.(%w+)$"
   ext = ext and ext:lower()
@@ -345,11 +344,11 @@ function M.animate(run, file, opts)
   local geometry = opts.geometry
   if type(geometry) == "string" then
     local ok, g = pcall(M.load_geometry, geometry)
-    if not ok then fail("%s", (util.message(g):gsub("^vs%.animation%.load_geometry: ", ""))) end
+    if not ok then util.reraise(g, "vs.animate: %s", (util.message(g):gsub("^vs%.animation%.load_geometry: ", ""))) end
     geometry = g
   elseif geometry ~= nil then
     local ok, e = pcall(M.check_geometry, geometry, "opts.geometry")
-    if not ok then fail("%s", util.message(e)) end
+    if not ok then util.reraise(e, "vs.animate: %s", util.message(e)) end
   else
     geometry = default_geometry(P.vehicle, P.stations)
   end

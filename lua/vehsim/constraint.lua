@@ -120,7 +120,7 @@ local function limit_constraint(c, where, scenarios, fail)
     for _, k in ipairs(indices) do
       local ok, value = pcall(measure, runs[k])
       if not ok then
-        util.fail("%s (%s): %s", where, what, util.message(value))
+        util.reraise(value, "%s (%s): %s", where, what, util.message(value))
       end
       worst = math.max(worst, sign * (value - limit) / scale)
     end

@@ -19,7 +19,8 @@
 -- Every writer of vehsim goes through here (run:csv, run:rcd, reports,
 -- vehicle:save, study manifests, every plot and animation).
 local core = require "vehsim.core"
-local fail = require("vehsim.util").fail
+local util = require "vehsim.util"
+local fail, fail_io = util.fail, util.fail_io
 
 local M = {}
 
@@ -28,7 +29,7 @@ local M = {}
 local function checked(f, path)
   local function write(self, ...)
     local ok, why = f:write(...)
-    if not ok then fail("cannot write '%s': %s", path, why) end
+    if not ok then fail_io("cannot write '%s': %s", path, why) end
     return self
   end
   return setmetatable({ write = write }, {
@@ -43,23 +44,23 @@ end
 function M.write(path, fn)
   if type(path) ~= "string" then fail("files.write: path must be a string, got %s", type(path)) end
   local write, target, atomic = core.files.begin(path)
-  if not write then fail("%s", target) end
+  if not write then fail_io("%s", target) end
   local function abort() if atomic then os.remove(write) end end
   local f, why = io.open(write, "wb")
   if not f then
     abort()
-    fail("cannot write '%s': %s", path, why)
+    fail_io("cannot write '%s': %s", path, why)
   end
   local ok, err = pcall(fn, checked(f, path))
   local closed, cerr = f:close()
   if not ok then abort(); error(err, 0) end  -- as raised (an interruption stays one)
   if not closed then
     abort()
-    fail("cannot write '%s': %s", path, cerr)
+    fail_io("cannot write '%s': %s", path, cerr)
   end
   if atomic then
     local moved, merr = core.files.commit(write, target)
-    if not moved then fail("%s", merr) end
+    if not moved then fail_io("%s", merr) end
   end
   return path
 end

@@ -110,6 +110,7 @@ require "vehsim.plot_run"  -- adds vs.plot.run (time histories)
 require "vehsim.plot_more"  -- adds vs.plot.operating_range, vs.plot.spectrum
 vs.tyre = require "vehsim.tyre"  -- tyre contact rig tests; adds vs.plot.tyre_sweep, tyre_spokes
 vs.show = require("vehsim.show").show
+vs.is = require("vehsim.util").is         -- vs.is(x, "run"): the one type table (vehsim.util.types)
 vs.report = require "vehsim.report"
 vs.animation = require "vehsim.animation"; vs.animate = vs.animation.animate  -- side-view GIFs
 vs.minimize = require "vehsim.minimize"  -- vs.minimize{ f =, x0 =, ... } (docs/reference.md)

@@ -5,16 +5,19 @@
 --   interrupt.pcall(fn, ...)    -> pcall(fn, ...), except that an
 --                                  interruption is raised again, unchanged
 --
--- Ctrl-C and SIGTERM stop a running chunk by raising the error "interrupted"
--- from a hook (src/main.c; the position in front is the user's line that was
--- running, as for vehsim's other errors: "study.lua:12: interrupted"), and wrappers may add
--- their own prefix ("report:write: ..."). Code that catches errors in order
+-- Ctrl-C and SIGTERM stop a running chunk by raising an error value of class
+-- "interrupted" (from a hook in src/main.c, or from a core call the signal
+-- stopped: vs_lua_raise; it prints as "study.lua:12: interrupted"). A plain
+-- string ending in ": interrupted" (a hook of another host, a message given
+-- context by a wrapper) counts too: util.class. Code that catches errors in order
 -- to carry on (a plot that failed must not lose an optimisation) must use
 -- interrupt.pcall, or the user's Ctrl-C is swallowed and the script goes on.
+local util = require "vehsim.util"
+
 local M = {}
 
 function M.is(err)
-  return type(err) == "string" and (err == "interrupted" or err:find(": interrupted$") ~= nil)
+  return util.class(err) == "interrupted"
 end
 
 function M.pcall(fn, ...)

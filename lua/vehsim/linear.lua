@@ -24,30 +24,28 @@ Linear.__index = Linear
 
 local LINEARISE_KEYS = { equilibrium = true, wheel_equation = true, damping = true }
 
-local function fail(level, fmt, ...) error(string.format(fmt, ...), level + 1) end
+local util = require "vehsim.util"
+local fail = util.fail -- at the user's line
 
-local function type_name(x)
-  local mt = getmetatable(x)
-  return type(mt) == "table" and mt.__name or type(x)
-end
+local type_name = util.type_name
 
-local function check_keys(fn, opts, known, level)
+local function check_keys(fn, opts, known)
   for k in pairs(opts) do
     if not known[k] and not LINEARISE_KEYS[k] then
       local names = {}
       for n in pairs(known) do names[#names + 1] = n end
       for n in pairs(LINEARISE_KEYS) do names[#names + 1] = n end
       table.sort(names)
-      fail(level + 1, "%s: unknown option '%s' (options: %s)", fn, tostring(k), table.concat(names, ", "))
+      fail("%s: unknown option '%s' (options: %s)", fn, tostring(k), table.concat(names, ", "))
     end
   end
 end
 
 function M.linearise(v, opts)
-  if type_name(v) ~= "vehsim.vehicle" then
-    fail(2, "vs.linearise: expects a vehicle, got %s", type_name(v))
+  if not util.is(v, "vehicle") then
+    fail("vs.linearise: expects a vehicle, got %s", type_name(v))
   end
-  if opts ~= nil and type(opts) ~= "table" then fail(2, "vs.linearise: options must be a table") end
+  if opts ~= nil and type(opts) ~= "table" then fail("vs.linearise: options must be a table") end
   local lin = C.linearise(v, opts)
   local t = lin:matrices()
   t.core = lin
@@ -63,10 +61,10 @@ end
 
 -- A linearisation from the first argument: given, or made from a vehicle with the
 -- linearisation options among opts.
-local function linear_of(fn, x, opts, level)
+local function linear_of(fn, x, opts)
   if getmetatable(x) == Linear then return x end
-  if type_name(x) ~= "vehsim.vehicle" then
-    fail(level + 1, "%s: expects a vehicle or a linearisation (vs.linearise), got %s", fn, type_name(x))
+  if not util.is(x, "vehicle") then
+    fail("%s: expects a vehicle or a linearisation (vs.linearise), got %s", fn, type_name(x))
   end
   local lo = {}
   for k in pairs(LINEARISE_KEYS) do lo[k] = opts[k] end
@@ -129,11 +127,11 @@ end
 
 local MODE_KEYS = {}
 
-local function modes(x, opts, level)
+local function modes(x, opts)
   opts = opts or {}
-  if type(opts) ~= "table" then fail(level + 1, "vs.modes: options must be a table") end
-  check_keys("vs.modes", opts, MODE_KEYS, level + 1)
-  local lin = linear_of("vs.modes", x, opts, level + 1)
+  if type(opts) ~= "table" then fail("vs.modes: options must be a table") end
+  check_keys("vs.modes", opts, MODE_KEYS)
+  local lin = linear_of("vs.modes", x, opts)
   local osc, real = lin.core:modes()
   local used = {}
   local out = { dofs = lin.dofs, vehicle = lin.vehicle, damping = lin.options.damping, overdamped = {},
@@ -148,46 +146,46 @@ local function modes(x, opts, level)
   return setmetatable(out, Modes)
 end
 
-function M.modes(x, opts) return modes(x, opts, 2) end
-function Linear:modes(opts) return modes(self, opts, 2) end
+function M.modes(x, opts) return modes(x, opts) end
+function Linear:modes(opts) return modes(self, opts) end
 
 -- ---- frequency response ----------------------------------------------------------------------
 
-local function frequency_list(fn, spec, level)
+local function frequency_list(fn, spec)
   spec = spec or { from = 0.1, to = 30, count = 200 }
-  if type(spec) ~= "table" then fail(level + 1, "%s: frequencies must be a list or { from =, to =, count = }", fn) end
+  if type(spec) ~= "table" then fail("%s: frequencies must be a list or { from =, to =, count = }", fn) end
   if spec.from or spec.to or spec.count then
     local a, b, n = spec.from or 0.1, spec.to or 30, spec.count or 200
     if type(a) ~= "number" or type(b) ~= "number" or not (a > 0 and b > a) then
-      fail(level + 1, "%s: frequencies from = %s, to = %s must be numbers with 0 < from < to", fn,
+      fail("%s: frequencies from = %s, to = %s must be numbers with 0 < from < to", fn,
            tostring(a), tostring(b))
     end
-    if math.type(n) ~= "integer" or n < 2 then fail(level + 1, "%s: frequencies count = %s must be an integer >= 2", fn, tostring(n)) end
+    if math.type(n) ~= "integer" or n < 2 then fail("%s: frequencies count = %s must be an integer >= 2", fn, tostring(n)) end
     local f = {}
     for k = 1, n do f[k] = a * (b / a) ^ ((k - 1) / (n - 1)) end -- log-spaced
     return f
   end
-  if #spec == 0 then fail(level + 1, "%s: frequencies is empty", fn) end
+  if #spec == 0 then fail("%s: frequencies is empty", fn) end
   return spec
 end
 
-local function speed_ms(fn, opts, level)
+local function speed_ms(fn, opts)
   local s = opts.speed
   if type(s) ~= "number" or not (s > 0) then
-    fail(level + 1, "%s: speed = %s km/h must be a number > 0", fn, tostring(s))
+    fail("%s: speed = %s km/h must be a number > 0", fn, tostring(s))
   end
   return s / 3.6
 end
 
 local FRF_KEYS = { speed = true, output = true, frequencies = true }
 
-local function frf(x, opts, level)
-  if type(opts) ~= "table" then fail(level + 1, "vs.frf: expects options { speed =, output =, frequencies = }") end
-  check_keys("vs.frf", opts, FRF_KEYS, level + 1)
-  local lin = linear_of("vs.frf", x, opts, level + 1)
-  local v = speed_ms("vs.frf", opts, level + 1)
+local function frf(x, opts)
+  if type(opts) ~= "table" then fail("vs.frf: expects options { speed =, output =, frequencies = }") end
+  check_keys("vs.frf", opts, FRF_KEYS)
+  local lin = linear_of("vs.frf", x, opts)
+  local v = speed_ms("vs.frf", opts)
   local output = opts.output or "cg.az"
-  local f = frequency_list("vs.frf", opts.frequencies, level + 1)
+  local f = frequency_list("vs.frf", opts.frequencies)
   local ok, re, im = pcall(lin.core.frf, lin.core, output, v, f)
   if not ok then error(re, 0) end
   local amp, ph = {}, {}
@@ -199,8 +197,8 @@ local function frf(x, opts, level)
            speed = opts.speed, vehicle = lin.vehicle }
 end
 
-function M.frf(x, opts) return frf(x, opts, 2) end
-function Linear:frf(opts) return frf(self, opts, 2) end
+function M.frf(x, opts) return frf(x, opts) end
+function Linear:frf(opts) return frf(self, opts) end
 
 -- ---- spectral ride values -----------------------------------------------------------------------
 
@@ -209,13 +207,13 @@ local route_psds = setmetatable({}, { __mode = "k" })
 
 -- A road's displacement PSD for core.linear: ISO 8608 by class or parameters, or a
 -- route's own PSD by Welch over heights sampled every dx (opts.dx, 0.05 m).
-local function road_psd(road, opts, level)
+local function road_psd(road, opts)
   if type(road) == "string" then
     local ok, gd = pcall(C.class_gd, road)
-    if not ok then fail(level + 1, "vs.ride_spectrum: road = \"%s\": an ISO 8608 class is A..H", road) end
+    if not ok then fail("vs.ride_spectrum: road = \"%s\": an ISO 8608 class is A..H", road) end
     return { gd = gd, n0 = 0.1, w = 2 }, "ISO 8608 class " .. road:upper()
   end
-  if type_name(road) == "vehsim.route" then
+  if util.is(road, "route") then
     local dx = opts.dx or 0.05
     local key = tostring(dx) .. "|" .. tostring(opts.welch and table.concat({ opts.welch.segment or "",
       opts.welch.overlap or "", opts.welch.window or "", opts.welch.detrend or "" }, ","))
@@ -224,7 +222,7 @@ local function road_psd(road, opts, level)
     local x0, x1 = road:start(), road:finish()
     local h = {}
     for k = 0, math.floor((x1 - x0) / dx) do h[#h + 1] = road:height(x0 + k * dx) end
-    if #h < 64 then fail(level + 1, "vs.ride_spectrum: the route is too short for a PSD (%d samples at dx = %g m)", #h, dx) end
+    if #h < 64 then fail("vs.ride_spectrum: the route is too short for a PSD (%d samples at dx = %g m)", #h, dx) end
     local psd = core.spectrum.psd(h, dx, opts.welch)
     local result = { { n = psd.f, g = psd.value }, string.format("route PSD (Welch, %d averages)", psd.averages) }
     route_psds[road] = route_psds[road] or {}
@@ -232,14 +230,14 @@ local function road_psd(road, opts, level)
     return result[1], result[2]
   end
   if type(road) == "table" then
-    if road.class then return road_psd(road.class, opts, level + 1) end
+    if road.class then return road_psd(road.class, opts) end
     if type(road.gd) ~= "number" then
-      fail(level + 1, "vs.ride_spectrum: road must be an ISO 8608 class \"A\"..\"H\", { gd =, w = 2, n0 = 0.1 } or a route")
+      fail("vs.ride_spectrum: road must be an ISO 8608 class \"A\"..\"H\", { gd =, w = 2, n0 = 0.1 } or a route")
     end
     return { gd = road.gd, w = road.w or 2, n0 = road.n0 or 0.1 },
            string.format("G_d(n0) = %g m^3, w = %g", road.gd, road.w or 2)
   end
-  fail(level + 1, "vs.ride_spectrum: road must be an ISO 8608 class \"A\"..\"H\", { gd =, w = 2, n0 = 0.1 } or a route, got %s", type_name(road))
+  fail("vs.ride_spectrum: road must be an ISO 8608 class \"A\"..\"H\", { gd =, w = 2, n0 = 0.1 } or a route, got %s", type_name(road))
 end
 
 local RideSpectrum = {}
@@ -259,19 +257,19 @@ local function default_weighting(output)
   return "none"
 end
 
-local function ride_spectrum(x, opts, level)
-  if type(opts) ~= "table" then fail(level + 1, "vs.ride_spectrum: expects options { speed =, road =, output = }") end
-  check_keys("vs.ride_spectrum", opts, RIDE_KEYS, level + 1)
-  local lin = linear_of("vs.ride_spectrum", x, opts, level + 1)
-  local v = speed_ms("vs.ride_spectrum", opts, level + 1)
-  if opts.road == nil then fail(level + 1, "vs.ride_spectrum: road is missing (\"A\"..\"H\", { gd = }, or a route)") end
-  local psd, road_text = road_psd(opts.road, opts, level + 1)
+local function ride_spectrum(x, opts)
+  if type(opts) ~= "table" then fail("vs.ride_spectrum: expects options { speed =, road =, output = }") end
+  check_keys("vs.ride_spectrum", opts, RIDE_KEYS)
+  local lin = linear_of("vs.ride_spectrum", x, opts)
+  local v = speed_ms("vs.ride_spectrum", opts)
+  if opts.road == nil then fail("vs.ride_spectrum: road is missing (\"A\"..\"H\", { gd = }, or a route)") end
+  local psd, road_text = road_psd(opts.road, opts)
   local output = opts.output or "cg.az"
   local weighting = opts.weighting or default_weighting(output)
   local band = opts.band or { 0.011, 2.83 }
   local duration = opts.duration or 14400
   if type(duration) ~= "number" or not (duration > 0) then
-    fail(level + 1, "vs.ride_spectrum: duration = %s s must be a number > 0", tostring(duration))
+    fail("vs.ride_spectrum: duration = %s s must be a number > 0", tostring(duration))
   end
   local ok, f, s, rms = pcall(lin.core.ride, lin.core, output, v, psd, weighting, band[1], band[2], opts.count)
   if not ok then error(f, 0) end
@@ -282,8 +280,8 @@ local function ride_spectrum(x, opts, level)
   }, RideSpectrum)
 end
 
-function M.ride_spectrum(x, opts) return ride_spectrum(x, opts, 2) end
-function Linear:ride_spectrum(opts) return ride_spectrum(self, opts, 2) end
+function M.ride_spectrum(x, opts) return ride_spectrum(x, opts) end
+function Linear:ride_spectrum(opts) return ride_spectrum(self, opts) end
 
 M.Linear = Linear
 return M

@@ -85,8 +85,7 @@ function M.scenario(s, where, study, fail, names)
   local road, road_id, label = s.road, nil, nil
   local vs = package.loaded.vehsim
   if type(road) == "string" and #road > 1 then road = vs.route.named(road) end
-  local mt = getmetatable(road)
-  local is_route = type(mt) == "table" and mt.__name == "vehsim.route"
+  local is_route = require("vehsim.util").is(road, "route")
   if is_route then
     road_id, label = "route", type(s.road) == "string" and s.road or "route"
   elseif type(road) == "string" then
@@ -127,7 +126,7 @@ function M.simulate_many(jobs)
   for i, job in ipairs(jobs) do
     if type(job[3]) == "table" and job[3].spectral then
       local ok, r = pcall(spectral_run, job[1], job[2], job[3])
-      if ok then runs[i] = r else runs[i], errors[i] = false, tostring(r) end
+      if ok then runs[i] = r else runs[i], errors[i] = false, r end
     else
       sim[#sim + 1] = job
       where[#sim] = i

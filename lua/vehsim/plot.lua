@@ -493,7 +493,7 @@ M.map = public("vs.plot.map", map)
 -- Accept one object, a list of objects, or a list of {object, title = "..."};
 -- returns a list of {obj =, title =}. `kind` is the metatable __name.
 local function objects(arg, kind, what, titles)
-  local function is(v) local mt = getmetatable(v); return type(v) == "userdata" and mt and mt.__name == kind end
+  local function is(v) return type(v) == "userdata" and util.type_name(v) == kind end
   if is(arg) then return { { obj = arg, title = titles and titles[1] } } end
   if type(arg) ~= "table" or #arg == 0 then fail("%s must be a %s or a list of them", what, kind) end
   local list = {}
@@ -647,8 +647,7 @@ end
 -- (default the whole route), at most max_points of them.
 local function route_samples(rt, opts)
   opts = check_opts(opts)
-  local mt = getmetatable(rt)
-  if type(rt) ~= "userdata" or not mt or mt.__name ~= "vehsim.route" then fail("rt must be a vehsim.route") end
+  if not util.is(rt, "route") then fail("rt must be a vehsim.route") end
   local max_points = opts.max_points or 4000
   if math.type(max_points) ~= "integer" or max_points < 10 then
     fail("opts.max_points must be an integer >= 10")

@@ -36,7 +36,6 @@ local COMPONENTS = {
   tyre_damping = { what = "tyre damping", channel = "wheel%d.tyre_rate", kind = "deflection rate", unit = "m/s" },
 }
 
-local function is_run(x) local mt = getmetatable(x); return mt and mt.__name == "vehsim.run" end
 
 -- The samples of `name` within [t0, t1].
 local function window(run, name, t0, t1)
@@ -72,7 +71,7 @@ end
 local function fmt(v) return string.format("%.4g", v) end
 
 local function operating_range(run, axle, component, file, opts)
-  if not is_run(run) then util.fail("run must be a simulation run") end
+  if not util.is(run, "run") then util.fail("run must be a simulation run") end
   opts = opts or {}
   if type(opts) ~= "table" then util.fail("opts must be a table") end
   local c, ch, ratio, initial = component_of(run, axle, component)
@@ -166,7 +165,7 @@ local function wrap(name, fn)
     local result = table.pack(pcall(fn, ...))
     if result[1] then return table.unpack(result, 2, result.n) end
     local err = util.message(result[2]):gsub("^vs%.plot%.xy: ", "")
-    util.fail("%s: %s", name, err)
+    util.reraise(result[2], "%s: %s", name, err)
   end
 end
 
@@ -176,7 +175,7 @@ plot.wrap = wrap -- for the other plot modules (plot_linear.lua)
 -- ---- spectra ------------------------------------------------------------------------------
 
 local function spectrum(run, channels, file, opts)
-  if not is_run(run) then util.fail("run must be a simulation run") end
+  if not util.is(run, "run") then util.fail("run must be a simulation run") end
   opts = opts or {}
   local vs = package.loaded["vehsim"]
   local vsm = package.loaded.vehsim

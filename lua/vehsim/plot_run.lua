@@ -7,7 +7,8 @@
 --   opts: title, from, to (s), size, titles, and plot.xy's options.
 -- Axis labels carry the channel's units (m, m/s, m/s², rad..., N).
 local plot = require "vehsim.plot"
-local fail = require("vehsim.util").fail
+local util = require "vehsim.util"
+local fail = util.fail
 
 -- Units from the channel name's last part.
 local UNITS = {
@@ -29,7 +30,7 @@ local function label(name)
 end
 
 local function runs_of(arg, titles)
-  local function is_run(x) local mt = getmetatable(x); return mt and mt.__name == "vehsim.run" end
+  local function is_run(x) return util.is(x, "run") end
   if is_run(arg) then return { { run = arg, title = titles and titles[1] } } end
   local list = {}
   for i, item in ipairs(type(arg) == "table" and arg or {}) do

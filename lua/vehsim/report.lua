@@ -70,8 +70,7 @@ local function quantity(name)
 end
 
 local function default_channels(run)
-  local mt = getmetatable(run)
-  if not (type(mt) == "table" and mt.__name == "vehsim.run") then fail("report: give a simulation run") end
+  if not util.is(run, "run") then fail("report: give a simulation run") end
   local points = run:points()
   local list = { "wheel1.z", "cg.az", "pitch.acc" }
   for i = 1, math.min(2, #points) do list[#list + 1] = points[i] .. ".az" end
@@ -159,7 +158,7 @@ local function make(run, opts, level)
   local rows, index = {}, {}
   for i, name in ipairs(names) do
     local ok, s = pcall(run.stats, run, name, opts.t0, opts.t1)
-    if not ok then fail("report: %s", util.message(s)) end
+    if not ok then util.reraise(s, "report: %s", util.message(s)) end
     rows[i] = { name = name, label = quantity(name), unit = plot.channel_unit(name),
                 rms = s.rms, min = s.min, max = s.max, mean = s.mean, n = s.n }
     index[name] = rows[i]
@@ -265,7 +264,7 @@ function Report:write(basename)
       end)
     end
   end)
-  if not ok then fail("report:write: %s", util.message(err)) end
+  if not ok then util.reraise(err, "report:write: %s", util.message(err)) end
   return written
 end
 
@@ -286,11 +285,10 @@ local Compare = {}
 Compare.__index = Compare
 Compare.__name = "vehsim.report.compare"
 
-local function is_run(x) local mt = getmetatable(x); return mt and mt.__name == "vehsim.run" end
 
 local function as_report(x, opts, what)
   if getmetatable(x) == Report then return x end
-  if not is_run(x) then fail("vs.report.compare: %s must be a run or a report", what) end
+  if not util.is(x, "run") then fail("vs.report.compare: %s must be a run or a report", what) end
   return make(x, opts, 5)
 end
 
@@ -399,7 +397,7 @@ function Compare:write(basename)
       for _, l in ipairs(compare_lines(self)) do f:write(l, "\n") end
     end)
   end)
-  if not ok then fail("compare:write: %s", util.message(err)) end
+  if not ok then util.reraise(err, "compare:write: %s", util.message(err)) end
   return written
 end
 

@@ -2,7 +2,9 @@
 -- outline (*.geo.lua) files. One place for every loader of untrusted Lua.
 --
 --   ok, value = vs.sandbox.load(path, kind)   kind names the file in messages
---                                             ("vehicle file", "outline file")
+--                                             ("vehicle file", "outline file");
+--                                             on failure: false, message, class
+--                                             ("io", "input", "memory", "interrupted")
 --   vs.sandbox.limits                         the bounds below (may be changed)
 --
 -- The file runs in a Lua state of its own (src/lua/l_sandbox.c), seeing math,

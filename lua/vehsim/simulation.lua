@@ -69,17 +69,13 @@ end
 
 local defaults = core.run.defaults
 
-local function is(x, name)
-  local mt = getmetatable(x)
-  return type(mt) == "table" and mt.__name == name
-end
 
 -- The time for the LAST axle to cross the route at opts.speed (km/h), or nil
 -- (no route, or arguments the binding will refuse). At t = 0 the front wheel
 -- is at x = 0 and axle i is v:wheel_positions()[i] behind it, so the last
 -- axle reaches route:finish() after (finish + wheelbase) / speed.
 local function crossing_time(vehicle, route, opts)
-  if not (is(vehicle, "vehsim.vehicle") and is(route, "vehsim.route")) then return nil end
+  if not (util.is(vehicle, "vehicle") and util.is(route, "route")) then return nil end
   if opts ~= nil and type(opts) ~= "table" then return nil end
   local speed = opts and opts.speed or defaults.speed
   if type(speed) ~= "number" or not (speed > 0) then return nil end

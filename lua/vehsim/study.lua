@@ -144,8 +144,7 @@ local function parse_scenarios(spec, study)
     local route = s.route
     local route_name = type(route) == "string" and route or nil
     if route_name then route = V().route.named(route_name) end
-    local mt = getmetatable(route)
-    if not (mt and mt.__name == "vehsim.route") then fail("%s.route must be a route or a route name", where) end
+    if not util.is(route, "route") then fail("%s.route must be a route or a route name", where) end
     if type(s.speed) ~= "number" or s.speed <= 0 then fail("%s.speed must be a speed in km/h > 0", where) end
     local weight = s.weight or 1
     if type(weight) ~= "number" or weight ~= weight then fail("%s.weight must be a number", where) end
@@ -219,7 +218,7 @@ local function vehicle_at(ctx, x)
     for j, path in ipairs(var.paths) do
       local ok, err = pcall(w.set, w, path, var.base[j] * x[k])
       if not ok then
-        util.fail("%s: %s = %g makes %s invalid: %s", ctx.label, var.name, x[k], path, util.message(err))
+        util.reraise(err, "%s: %s = %g makes %s invalid: %s", ctx.label, var.name, x[k], path, util.message(err))
       end
     end
   end
@@ -242,7 +241,7 @@ function M.evaluate(ctx, points)
     local set_runs = {}
     for s, scenario in ipairs(scenarios) do
       if not runs[base + s] then
-        util.fail("%s: scenario '%s' at X = %s: %s", ctx.label, scenario.name, show_x(x), errors[base + s])
+        util.reraise(errors[base + s], "%s: scenario '%s' at X = %s: %s", ctx.label, scenario.name, show_x(x), tostring(errors[base + s]))
       end
       set_runs[s] = runs[base + s]
       set_runs[scenario.name] = set_runs[s]
@@ -377,8 +376,7 @@ function M.optimise(study)
   if type(study) ~= "table" then fail("expected a table { vehicle =, scenarios =, variables =, ... }") end
   check_fields(study, STUDY_FIELDS, "study")
   local v = study.vehicle
-  local mt = getmetatable(v)
-  if not (mt and mt.__name == "vehsim.vehicle") then fail("vehicle must be a vehicle (vs.vehicle{...})") end
+  if not util.is(v, "vehicle") then fail("vehicle must be a vehicle (vs.vehicle{...})") end
   local opts = study.options or {}
   for key in pairs(opts) do
     if not OPTION_NAMES[key] then
@@ -529,7 +527,7 @@ function M.optimise(study)
   })
   if not ok then
     local message = study_option_names(tostring(result))
-    manifest.status = message:find("interrupted", 1, true) and "interrupted" or "failed"
+    manifest.status = interrupt.is(result) and "interrupted" or "failed"
     manifest.error = message
     manifest.finished = os.date("!%Y-%m-%dT%H:%M:%SZ")
     manifest.simulations = simulations
@@ -545,7 +543,7 @@ function M.optimise(study)
       util.fail("optimise: interrupted after %d evaluations; they are kept in %s — run again " ..
                 "with resume = true to continue", evaluations, ck.table_path)
     end
-    error(message, 0)
+    error(util.is(result, "error") and util.with_message(result, study_option_names(result.message)) or message, 0)
   end
   -- the last record of lfopc.grf is the answer (its F and X), as in lfopc.out
   -- (cut again on resume, which keeps only the evaluations' records)
@@ -750,8 +748,7 @@ function M.sweep(spec)
   if type(spec) ~= "table" then fail("sweep: expected a table") end
   check_fields(spec, SWEEP_FIELDS, "sweep")
   local v = spec.vehicle
-  local mt = getmetatable(v)
-  if not (mt and mt.__name == "vehsim.vehicle") then fail("sweep: vehicle must be a vehicle") end
+  if not util.is(v, "vehicle") then fail("sweep: vehicle must be a vehicle") end
   if type(spec.variables) ~= "table" or #spec.variables < 1 or #spec.variables > 2 then
     fail("sweep: give one or two variables")
   end
@@ -834,7 +831,7 @@ function M.sweep(spec)
   end)
   if not ok_loop then -- interrupted or failed: the manifest says so, sweep.csv keeps the points
     pcall(ck.close_files, ck)
-    manifest.status = tostring(loop_err):find("interrupted", 1, true) and "interrupted" or "failed"
+    manifest.status = interrupt.is(loop_err) and "interrupted" or "failed"
     manifest.error = tostring(loop_err)
     pcall(ck.write_manifest, ck, manifest)
     error(loop_err, 0)

@@ -47,13 +47,10 @@ local M = { default_spokes = core.tyre.default_spokes }
 M.contact = core.tyre.contact
 M.spokes = core.tyre.spokes
 
-local function is_route(r)
-  local mt = getmetatable(r)
-  return mt and mt.__name == "vehsim.route"
-end
+
 
 local function check_route(route, fn, level)
-  if route ~= nil and not is_route(route) then
+  if route ~= nil and not util.is(route, "route") then
     fail("%s: route must be a route or nil, got %s", fn, type(route))
   end
 end
@@ -311,8 +308,7 @@ end
 function plot.tyre_spokes_run(run, axle, times, file, opts)
   local fn = "vs.plot.tyre_spokes_run"
   opts = opts or {}
-  local mt = getmetatable(run)
-  if not (mt and mt.__name == "vehsim.run") then fail("%s: give a run", fn) end
+  if not util.is(run, "run") then fail("%s: give a run", fn) end
   check_names(opts, { route = true, spokes = true, title = true, size = true, output = true }, fn, 2)
   check_route(opts.route, fn, 2)
   local v = run:vehicle()

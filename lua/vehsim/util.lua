@@ -1,20 +1,39 @@
--- vehsim.util — where vehsim's errors are raised: at the user's line.
+-- vehsim.util — where vehsim's errors are raised (at the user's line, as error
+-- values) and what kind of object a value is.
 --
--- util.fail(fmt, ...)   raise string.format(fmt, ...) as "file:line: message"
--- util.where()          that "file:line: ": the first frame outside vehsim's own
---                       modules ("" when there is none)
--- util.message(err)     an error's message without its leading "file:line: "
---                       (for messages caught and raised again with more context)
+-- util.fail(fmt, ...)          raise string.format(fmt, ...) as an error value
+--                              of class "input" at the user's line
+-- util.fail_io(fmt, ...)       the same, class "io" (a file could not be read or written)
+-- util.fail_as(class, field, fmt, ...)  any class ("input", "io", "divergence",
+--                              "interrupted", "memory", "internal"), naming the
+--                              field or option refused (nil when none)
+-- util.reraise(err, fmt, ...)  raise string.format(fmt, ...) with the class of
+--                              the caught err (an I/O failure caught and given
+--                              context stays "io")
+-- util.with_message(e, text)   the error value e with its message replaced,
+--                              class and position kept
+-- util.class(err)              the class of a caught error: an error value's,
+--                              "interrupted" for a hook's plain "...: interrupted",
+--                              nil for any other value
+-- util.where()                 "file:line: " of the first frame outside vehsim's
+--                              own modules ("" when there is none)
+-- util.message(err)            an error's message without its leading "file:line: "
+--                              (for messages caught and raised again with more context)
+-- util.is(x, kind)             whether x is a vehsim object of that kind (the
+--                              type table util.types: "run", "route", ...)
+-- util.type_name(x)            "vehsim.run" for vehsim's objects, else type(x)
 --
--- The first frame outside vehsim is the user's script, the prompt's or -e's
--- chunk, a vehicle or route file being loaded, or the objective or constraint
--- function the optimiser called. vehsim's own modules are the files of this
--- folder, recognised by the C bindings (vs_lua_where, which also places the
--- bindings' own argument errors): this file registers the folder from its own
--- chunk name, so that it holds wherever package.path found the modules (the
--- source tree, the vehsim program's share/vehsim/lua, a stock Lua's
--- share/lua/5.4). Every error of the Lua layer is raised by fail, the one
--- place to change when errors become values.
+-- An error value (src/lua/vs_lua.c builds them, for the C bindings and for
+-- this file alike) is a table { class, message, file, line, field } whose
+-- tostring is the one line vehsim always printed, "file:line: message"; the
+-- vehsim program and a stock lua5.4 print it so. The first frame outside
+-- vehsim is the user's script, the prompt's or -e's chunk, a vehicle or route
+-- file being loaded, or the objective or constraint function the optimiser
+-- called. vehsim's own modules are the files of this folder, recognised by
+-- the C bindings (vs_lua_where, which also places the bindings' own argument
+-- errors): this file registers the folder from its own chunk name, so that it
+-- holds wherever package.path found the modules (the source tree, the vehsim
+-- program's share/vehsim/lua, a stock Lua's share/lua/5.4).
 local core = require "vehsim.core"
 
 local M = {}
@@ -23,13 +42,65 @@ local folder = debug.getinfo(1, "S").source:match "^@(.-)util%.lua$"
 if folder then core.set_module_dir(folder) end
 
 M.where = core.where
+M.class = core.error_class
 
 function M.fail(fmt, ...)
-  error(M.where() .. string.format(fmt, ...), 0)
+  core.raise("input", string.format(fmt, ...))
+end
+
+function M.fail_io(fmt, ...)
+  core.raise("io", string.format(fmt, ...))
+end
+
+function M.fail_as(class, field, fmt, ...)
+  core.raise(class, string.format(fmt, ...), field)
+end
+
+function M.reraise(err, fmt, ...)
+  local field = getmetatable(err) == core.error_metatable and err.field or nil
+  core.raise(M.class(err) or "input", string.format(fmt, ...), field)
+end
+
+function M.with_message(err, text)
+  return setmetatable({ class = err.class, message = text, file = err.file, line = err.line,
+                        field = err.field }, core.error_metatable)
 end
 
 function M.message(err)
+  if getmetatable(err) == core.error_metatable then return err.message end
   return (tostring(err):gsub("^[^\n]-:%d+: ", "", 1))
+end
+
+-- The type table: one name per kind of vehsim object, its metatable's __name.
+M.types = {
+  run = "vehsim.run",
+  route = "vehsim.route",
+  vehicle = "vehsim.vehicle",
+  characteristic = "vehsim.characteristic",
+  linear = "vehsim.linear",
+  spectral_run = "vehsim.spectral_run",
+  report = "vehsim.report",
+  compare = "vehsim.report.compare",
+  error = "vehsim.error",
+}
+
+function M.type_name(x)
+  local mt = getmetatable(x)
+  return type(mt) == "table" and type(mt.__name) == "string" and mt.__name or type(x)
+end
+
+function M.is(x, kind)
+  local name = M.types[kind]
+  if not name then M.fail("vs.is: unknown kind %q (kinds: %s)", tostring(kind), M.kinds()) end
+  local mt = getmetatable(x)
+  return type(mt) == "table" and mt.__name == name
+end
+
+function M.kinds()
+  local names = {}
+  for k in pairs(M.types) do names[#names + 1] = k end
+  table.sort(names)
+  return table.concat(names, ", ")
 end
 
 return M

@@ -102,15 +102,11 @@ local function unknown(path, key, allowed)
   return join(path, key) .. ": unknown field" .. suggestion(key, allowed)
 end
 
-local function is_characteristic(x)
-  local mt = type(x) == "userdata" and getmetatable(x)
-  return mt and mt.__name == "vehsim.characteristic" or false
-end
+local function is_characteristic(x) return util.is(x, "characteristic") end
 
 local function type_name(x)
   if is_characteristic(x) then return "characteristic" end
-  local mt = type(x) == "userdata" and getmetatable(x)
-  return mt and mt.__name or type(x)
+  return type(x) == "userdata" and util.type_name(x) or type(x)
 end
 
 -- ---- the vehicle file -> canonical table -----------------------------------------------
@@ -632,15 +628,15 @@ function methods.save(v, path)
   if type(path) ~= "string" then raise("save: expected a file name, got " .. type_name(path)) end
   local text = vehicle_file(v)
   local ok, err = interrupt.pcall(files.write_string, path, text)
-  if not ok then raise(string.format("save: cannot write %s (%s)", path, util.message(err):gsub("^cannot write '.-': ", ""))) end
+  if not ok then util.reraise(err, "save: cannot write %s (%s)", path, (util.message(err):gsub("^cannot write '.-': ", ""))) end
 end
 
 -- A vehicle file is data: it runs in vehsim.sandbox (its own bounded Lua state:
 -- math, string, table and vs.characteristic only; limits in vs.sandbox.limits).
 function M.load(path)
   if type(path) ~= "string" then raise("vehicle.load: expected a file name, got " .. type_name(path)) end
-  local ok, t = sandbox.load(path, "vehicle file")
-  if not ok then raise(t) end -- the file's own "path:line: ...", or the limit it hit
+  local ok, t, class = sandbox.load(path, "vehicle file")
+  if not ok then util.fail_as(class, nil, "%s", t) end -- the file's own "path:line: ...", or the limit it hit
   if type(t) ~= "table" then
     raise(string.format("%s: a vehicle file returns a table, got %s", path, type_name(t)))
   end

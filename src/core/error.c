@@ -53,3 +53,18 @@ const char *vs_status_name(vs_status status)
     }
     return "unknown";
 }
+
+const char *vs_status_class(vs_status status)
+{
+    switch (status) {
+    case VS_ERR_INPUT:
+    case VS_ERR_FORMAT: return "input";
+    case VS_ERR_IO: return "io";
+    case VS_ERR_MEMORY: return "memory";
+    case VS_ERR_DIVERGED:
+    case VS_ERR_NOCONVERGE: return "divergence";
+    case VS_ERR_INTERRUPTED: return "interrupted";
+    case VS_OK: break;
+    }
+    return "internal";
+}

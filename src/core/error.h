@@ -46,4 +46,10 @@ vs_status vs_error_prefix(vs_error *err, const char *fmt, ...)
  * class in messages that reach the user. */
 const char *vs_status_name(vs_status status);
 
+/* The class of error a status is to a script (the Lua error value's e.class):
+ * "input" (INPUT, FORMAT: what the user gave or wrote is refused), "io",
+ * "divergence" (DIVERGED, NOCONVERGE: the numerics gave up), "interrupted",
+ * "memory", and "internal" for anything else. */
+const char *vs_status_class(vs_status status);
+
 #endif

@@ -77,8 +77,8 @@ vs_status vehsim_load_vehicle_file(const char *path, vs_vehicle *out, vs_error *
     if (status == LUA_ERRMEM) {
         result = vs_error_set(err, VS_ERR_MEMORY, "vehicle file '%s': out of memory", path);
     } else if (status != LUA_OK) {
-        const char *msg = lua_tostring(L, -1);
-        result = vs_error_set(err, VS_ERR_INPUT, "%s", msg ? msg : "error loading the vehicle file");
+        vs_status st = vs_lua_error_status(L, -1); /* an error value's class, as a status */
+        result = vs_error_set(err, st, "%s", luaL_tolstring(L, -1, NULL));
     } else {
         *out = v;
     }

@@ -36,6 +36,7 @@ int luaopen_vehsim_core(lua_State *L)
     vs_lua_push_where(L);
     lua_setfield(L, -2, "where");
     vs_lua_push_key_functions(L);
+    vs_lua_push_error_functions(L);
     /* one table per object type, each from its binding file */
     static const struct {
         const char *name;

@@ -68,11 +68,12 @@ static vs_status call_number(lua_problem *lp, int fn, const double *x, double *o
     lua_pushvalue(L, fn);
     push_x(L, x, lp->n);
     if (lua_pcall(L, 1, 1, 0) != LUA_OK) {
-        const char *msg = lua_tostring(L, -1);
-        vs_error_set(err, VS_ERR_INPUT, "%s failed at x = %s: %s", what,
-                     format_x(x, lp->n, buf, sizeof buf), msg ? msg : "(error object)");
-        lua_pop(L, 1);
-        return VS_ERR_INPUT;
+        vs_status st = vs_lua_error_status(L, -1);
+        const char *msg = luaL_tolstring(L, -1, NULL);
+        vs_error_set(err, st, "%s failed at x = %s: %s", what,
+                     format_x(x, lp->n, buf, sizeof buf), msg);
+        lua_pop(L, 2);
+        return st;
     }
     int isnum;
     double v = lua_tonumberx(L, -1, &isnum);
@@ -215,11 +216,12 @@ static vs_status lua_gradient(void *user, const double *x, double *df, double *d
     lua_pushvalue(L, lp->grad);
     push_x(L, x, n);
     if (lua_pcall(L, 1, 1, 0) != LUA_OK) {
-        const char *msg = lua_tostring(L, -1);
-        vs_error_set(err, VS_ERR_INPUT, "gradient failed at x = %s: %s",
-                     format_x(x, n, buf, sizeof buf), msg ? msg : "(error object)");
-        lua_pop(L, 1);
-        return VS_ERR_INPUT;
+        vs_status st = vs_lua_error_status(L, -1);
+        const char *msg = luaL_tolstring(L, -1, NULL);
+        vs_error_set(err, st, "gradient failed at x = %s: %s", format_x(x, n, buf, sizeof buf),
+                     msg);
+        lua_pop(L, 2);
+        return st;
     }
     if (!lua_istable(L, -1) || luaL_len(L, -1) != n) {
         vs_error_set(err, VS_ERR_INPUT, "gradient returned %s at x = %s (expected %d numbers)",

@@ -319,7 +319,8 @@ static void run_batch_job(void *ctx, int i)
 
 /* core.run.simulate_many{ {vehicle, route, opts}, ... } -> runs, errors:
  * the simulations run in parallel on the worker pool (no Lua while they
- * run); runs[i] is a run, or false with errors[i] the message. Options are
+ * run); runs[i] is a run, or false with errors[i] its error value (class and
+ * message, no position: tostring gives the message). Options are
  * all checked before any simulation starts. */
 static int l_simulate_many(lua_State *L)
 {
@@ -351,7 +352,7 @@ static int l_simulate_many(lua_State *L)
     if (vs_lua_unwatch_signals()) {
         for (int i = 0; i < n; i++)
             vs_run_free(jobs[i].run);
-        return vs_lua_error(L, "simulate_many: %d simulations stopped: interrupted", n);
+        return vs_lua_error_as(L, "interrupted", NULL, "simulate_many: %d simulations stopped: interrupted", n);
     }
     lua_createtable(L, n, 0);
     lua_createtable(L, n, 0);
@@ -368,7 +369,7 @@ static int l_simulate_many(lua_State *L)
         } else {
             vs_run_free(job->run);
             lua_pushboolean(L, 0);
-            lua_pushstring(L, job->err.message);
+            vs_lua_push_failure(L, &job->err); /* an error value of the job's class */
             lua_rawseti(L, -3, i + 1);
         }
         lua_rawseti(L, -3, i + 1);

@@ -1,6 +1,6 @@
 /* l_sandbox.c — running an untrusted data file (a vehicle file, an outline).
  *
- *   core.sandbox.run(path, kind, limits) -> true, value | false, message
+ *   core.sandbox.run(path, kind, limits) -> true, value | false, message, class
  *     kind: "vehicle file", "outline file" (for messages)
  *     limits: { instructions =, seconds =, memory = (bytes), bytes = (file size),
  *               c_steps = (work of one library call) }
@@ -45,6 +45,7 @@ typedef struct {
     lua_State *S;
     size_t used, memory_limit;
     int alloc_refused;
+    int memory_refused; /* a guarded call refused a size over the memory left (class "memory") */
     double instructions, instruction_limit;
     double deadline, seconds;
     double c_steps;
@@ -184,6 +185,7 @@ static int guarded_rep(lua_State *S)
         char msg[160];
         snprintf(msg, sizeof msg, "string.rep: %.3g bytes asked for, over the %.4g MB left to "
                  "this file", bytes, (double)(sb->memory_limit - sb->used) / 1048576.0);
+        sb->memory_refused = 1;
         luaL_error(S, "%s", msg);
     }
     lua_pushvalue(S, lua_upvalueindex(1));
@@ -305,10 +307,12 @@ static int setup(lua_State *S)
 
 /* ---- reading the file ---------------------------------------------------------------- */
 
-/* The file's text in a host userdata (pushed), or a message (pushed) and NULL. */
+/* The file's text in a host userdata (pushed), or a message (pushed) and NULL
+ * with *cls its error class ("io" unreadable, "input" not a file of data). */
 static const char *read_source(lua_State *L, const char *path, const char *kind, size_t max,
-                               size_t *len)
+                               size_t *len, const char **cls)
 {
+    *cls = "io";
     FILE *f = fopen(path, "rb");
     if (!f) {
         lua_pushfstring(L, "cannot open %s (%s)", path, strerror(errno));
@@ -317,11 +321,13 @@ static const char *read_source(lua_State *L, const char *path, const char *kind,
     struct stat st;
     if (fstat(fileno(f), &st) != 0 || !S_ISREG(st.st_mode)) {
         fclose(f);
+        *cls = "input";
         lua_pushfstring(L, "%s: a %s must be a regular file", path, kind);
         return NULL;
     }
     if ((double)st.st_size > (double)max) {
         fclose(f);
+        *cls = "input";
         lua_pushfstring(L, "%s: %I bytes, over the limit of %I for a %s", path,
                         (lua_Integer)st.st_size, (lua_Integer)max, kind);
         return NULL;
@@ -462,10 +468,17 @@ static double limit_field(lua_State *L, int t, const char *key, double lo, doubl
     return v;
 }
 
-/* false, message: the message for a stopped or failed file */
+/* false, message, class: the message for a stopped or failed file and its
+ * error class ("memory" past the memory limit, "interrupted" on Ctrl-C,
+ * "input" for a file that failed or ran past its time) */
 static int failed(lua_State *L, sandbox *sb, int status, const char *path, const char *kind)
 {
     lua_pushboolean(L, 0);
+    int stopped = sb->why == WHY_INSTRUCTIONS || sb->why == WHY_TIME;
+    const char *cls = sb->why == WHY_INTERRUPT ? "interrupted"
+                      : !stopped && (status == LUA_ERRMEM || sb->alloc_refused ||
+                                     sb->memory_refused) ? "memory"
+                                                                                : "input";
     char limit[32];
     if (sb->why == WHY_INSTRUCTIONS) {
         snprintf(limit, sizeof limit, "%.3g", sb->instruction_limit);
@@ -492,7 +505,8 @@ static int failed(lua_State *L, sandbox *sb, int status, const char *path, const
     } else {
         lua_pushfstring(L, "%s: the %s raised a %s value", path, kind, luaL_typename(sb->S, -1));
     }
-    return 2;
+    lua_pushstring(L, cls);
+    return 3;
 }
 
 static int l_run(lua_State *L)
@@ -507,11 +521,13 @@ static int l_run(lua_State *L)
     double c_steps = limit_field(L, 3, "c_steps", 1e3, 1e15);
 
     size_t len = 0;
-    const char *buf = read_source(L, path, kind, (size_t)bytes, &len);
+    const char *cls;
+    const char *buf = read_source(L, path, kind, (size_t)bytes, &len, &cls);
     if (!buf) {
         lua_pushboolean(L, 0);
         lua_insert(L, -2);
-        return 2;
+        lua_pushstring(L, cls);
+        return 3;
     }
     int source = lua_gettop(L);
     sandbox *sb = lua_newuserdatauv(L, sizeof *sb, 0); /* closes S even after a host error */
@@ -559,7 +575,8 @@ static int l_run(lua_State *L)
     if (status != LUA_OK) {
         lua_pushboolean(L, 0);
         lua_pushfstring(L, "%s: %s", path, lua_tostring(L, -2));
-        return 2;
+        lua_pushstring(L, status == LUA_ERRMEM ? "memory" : "input");
+        return 3;
     }
     lua_pushboolean(L, 1);
     lua_insert(L, -2);

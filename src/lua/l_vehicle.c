@@ -10,7 +10,6 @@
  *
  *   core.vehicle.new(canonical)     -> v | nil, message   (vehicle.lua raises)
  *   core.vehicle.assign(v, w)       copy w's data into v (an atomic edit)
- *   core.vehicle.raise(message)     error at the user's line (for vehicle.lua)
  *   core.vehicle.metatable          so that vehicle.lua can add properties
  *   v:get(path | number), v:set(path | number, value), v:legacy(path) -> n | nil,
  *   v:path(number), v:copy(), v:table(), v:weight(), v:n_axles(),
@@ -464,11 +463,6 @@ static int vehicle_assign(lua_State *L)
     return 0;
 }
 
-static int vehicle_raise(lua_State *L)
-{
-    return vs_lua_error(L, "%s", vs_lua_check_string(L, 1));
-}
-
 static int vehicle_weight(lua_State *L)
 {
     lua_pushnumber(L, vs_vehicle_weight(vs_lua_check_vehicle(L, 1)));
@@ -553,7 +547,7 @@ int vs_lua_open_vehicle(lua_State *L)
     lua_setfield(L, -2, "__index");
 
     static const luaL_Reg functions[] = {
-        {"new", vehicle_new}, {"assign", vehicle_assign}, {"raise", vehicle_raise}, {NULL, NULL}};
+        {"new", vehicle_new}, {"assign", vehicle_assign}, {NULL, NULL}};
     lua_newtable(L);
     luaL_setfuncs(L, functions, 0);
     lua_insert(L, -2);

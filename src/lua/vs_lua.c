@@ -51,17 +51,24 @@ const char *vs_lua_module_dir(lua_State *L)
     return lua_tostring(L, -1);
 }
 
+/* The user's frame (see vs_lua_where): 1 and ar filled, or 0 when there is none. */
+static int user_frame(lua_State *L, lua_Debug *ar)
+{
+    for (int level = 1; lua_getstack(L, level, ar); level++) {
+        lua_getinfo(L, "Sl", ar);
+        if (ar->currentline > 0 && !is_vehsim_module(L, ar->source))
+            return 1;
+    }
+    return 0;
+}
+
 void vs_lua_where(lua_State *L)
 {
     lua_Debug ar;
-    for (int level = 1; lua_getstack(L, level, &ar); level++) {
-        lua_getinfo(L, "Sl", &ar);
-        if (ar.currentline > 0 && !is_vehsim_module(L, ar.source)) {
-            lua_pushfstring(L, "%s:%d: ", ar.short_src, ar.currentline);
-            return;
-        }
-    }
-    lua_pushliteral(L, "");
+    if (user_frame(L, &ar))
+        lua_pushfstring(L, "%s:%d: ", ar.short_src, ar.currentline);
+    else
+        lua_pushliteral(L, "");
 }
 
 static int where(lua_State *L)
@@ -75,11 +82,161 @@ void vs_lua_push_where(lua_State *L)
     lua_pushcfunction(L, where);
 }
 
+/* ---- error values ---------------------------------------------------------- */
+
+static const char *const error_classes[] = {"input",  "io",       "divergence", "interrupted",
+                                            "memory", "internal", NULL};
+
+/* tostring(e): the one line vehsim's errors always printed, "file:line: message". */
+static int error_tostring(lua_State *L)
+{
+    luaL_checktype(L, 1, LUA_TTABLE);
+    lua_getfield(L, 1, "file");
+    lua_getfield(L, 1, "line");
+    lua_getfield(L, 1, "message");
+    const char *msg = lua_tostring(L, -1);
+    if (lua_type(L, -3) == LUA_TSTRING && lua_isinteger(L, -2))
+        lua_pushfstring(L, "%s:%d: %s", lua_tostring(L, -3), (int)lua_tointeger(L, -2),
+                        msg ? msg : "");
+    else
+        lua_pushstring(L, msg ? msg : "");
+    return 1;
+}
+
+/* "context: " .. e and e .. "\n" give strings, as they did when errors were strings. */
+static int error_concat(lua_State *L)
+{
+    luaL_tolstring(L, 1, NULL);
+    luaL_tolstring(L, 2, NULL);
+    lua_concat(L, 2);
+    return 1;
+}
+
+/* e:find(...), e:match(...): string methods on tostring(e), so that scripts
+ * written when errors were strings go on working. */
+static int error_string_method(lua_State *L)
+{
+    luaL_tolstring(L, 1, NULL);
+    lua_replace(L, 1);
+    lua_pushvalue(L, lua_upvalueindex(1));
+    lua_insert(L, 1);
+    lua_call(L, lua_gettop(L) - 1, LUA_MULTRET);
+    return lua_gettop(L);
+}
+
+static int error_index(lua_State *L)
+{
+    lua_pushliteral(L, "");
+    if (luaL_getmetafield(L, -1, "__index") == LUA_TTABLE) {
+        lua_pushvalue(L, 2);
+        if (lua_gettable(L, -2) == LUA_TFUNCTION) {
+            lua_pushcclosure(L, error_string_method, 1);
+            return 1;
+        }
+    }
+    lua_pushnil(L);
+    return 1;
+}
+
+static void push_error_metatable(lua_State *L)
+{
+    if (luaL_newmetatable(L, VS_ERROR_MT)) {
+        lua_pushcfunction(L, error_index);
+        lua_setfield(L, -2, "__index");
+        lua_pushcfunction(L, error_tostring);
+        lua_setfield(L, -2, "__tostring");
+        lua_pushcfunction(L, error_concat);
+        lua_setfield(L, -2, "__concat");
+    }
+}
+
+static void push_error(lua_State *L, const char *cls, const char *message, const char *field,
+                       int positioned)
+{
+    lua_Debug ar;
+    int found = positioned && user_frame(L, &ar);
+    lua_createtable(L, 0, 5);
+    lua_pushstring(L, cls);
+    lua_setfield(L, -2, "class");
+    lua_pushstring(L, message);
+    lua_setfield(L, -2, "message");
+    if (found) {
+        lua_pushstring(L, ar.short_src);
+        lua_setfield(L, -2, "file");
+        lua_pushinteger(L, ar.currentline);
+        lua_setfield(L, -2, "line");
+    }
+    if (field) {
+        lua_pushstring(L, field);
+        lua_setfield(L, -2, "field");
+    }
+    push_error_metatable(L);
+    lua_setmetatable(L, -2);
+}
+
+void vs_lua_push_error(lua_State *L, const char *cls, const char *message, const char *field)
+{
+    push_error(L, cls, message, field, 1);
+}
+
+void vs_lua_push_failure(lua_State *L, const vs_error *err)
+{
+    push_error(L, vs_status_class(err->status), err->message, NULL, 0);
+}
+
+const char *vs_lua_error_class(lua_State *L, int index)
+{
+    if (lua_type(L, index) == LUA_TSTRING) { /* a hook's or a script's plain string */
+        size_t len;
+        const char *s = lua_tolstring(L, index, &len);
+        const char *tail = ": interrupted";
+        size_t tl = strlen(tail);
+        if (strcmp(s, "interrupted") == 0 || (len >= tl && strcmp(s + len - tl, tail) == 0))
+            return "interrupted";
+        return NULL;
+    }
+    if (!lua_getmetatable(L, index))
+        return NULL;
+    luaL_getmetatable(L, VS_ERROR_MT);
+    int is_error = lua_rawequal(L, -1, -2);
+    lua_pop(L, 2);
+    if (!is_error)
+        return NULL;
+    lua_getfield(L, index, "class");
+    const char *cls = lua_tostring(L, -1);
+    for (int i = 0; cls && error_classes[i]; i++)
+        if (strcmp(cls, error_classes[i]) == 0) {
+            lua_pop(L, 1);
+            return error_classes[i]; /* static, outlives the value */
+        }
+    lua_pop(L, 1);
+    return NULL;
+}
+
+/* Raise the message on top of the stack as an error value of class cls. */
+vs_status vs_lua_error_status(lua_State *L, int index)
+{
+    const char *cls = vs_lua_error_class(L, index);
+    static const struct { const char *cls; vs_status st; } map[] = {
+        {"io", VS_ERR_IO},
+        {"divergence", VS_ERR_DIVERGED},
+        {"interrupted", VS_ERR_INTERRUPTED},
+        {"memory", VS_ERR_MEMORY}};
+    for (size_t k = 0; cls && k < sizeof map / sizeof *map; k++)
+        if (strcmp(cls, map[k].cls) == 0)
+            return map[k].st;
+    return VS_ERR_INPUT;
+}
+
+static int raise_pushed(lua_State *L, const char *cls, const char *field)
+{
+    vs_lua_push_error(L, cls, lua_tostring(L, -1), field);
+    return lua_error(L);
+}
+
 int vs_lua_raise(lua_State *L, const vs_error *err)
 {
-    vs_lua_where(L);
-    lua_pushstring(L, err->message);
-    lua_concat(L, 2);
+    vs_lua_push_error(L, vs_status_class(err->status), err->message, NULL);
     return lua_error(L);
 }
 
@@ -87,11 +244,49 @@ int vs_lua_error(lua_State *L, const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
-    vs_lua_where(L);
     lua_pushvfstring(L, fmt, ap);
     va_end(ap);
-    lua_concat(L, 2);
+    return raise_pushed(L, "input", NULL);
+}
+
+int vs_lua_error_as(lua_State *L, const char *cls, const char *field, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    lua_pushvfstring(L, fmt, ap);
+    va_end(ap);
+    return raise_pushed(L, cls, field);
+}
+
+/* core.raise(class, message [, field]): the Lua layer's util.fail. */
+static int l_raise(lua_State *L)
+{
+    int k = luaL_checkoption(L, 1, NULL, error_classes);
+    const char *msg = luaL_checkstring(L, 2);
+    const char *field = luaL_optstring(L, 3, NULL);
+    vs_lua_push_error(L, error_classes[k], msg, field);
     return lua_error(L);
+}
+
+/* core.error_class(e): the class of any error value, nil for a foreign one. */
+static int l_error_class(lua_State *L)
+{
+    const char *cls = vs_lua_error_class(L, 1);
+    if (cls)
+        lua_pushstring(L, cls);
+    else
+        lua_pushnil(L);
+    return 1;
+}
+
+void vs_lua_push_error_functions(lua_State *L)
+{
+    lua_pushcfunction(L, l_raise);
+    lua_setfield(L, -2, "raise");
+    lua_pushcfunction(L, l_error_class);
+    lua_setfield(L, -2, "error_class");
+    push_error_metatable(L);
+    lua_setfield(L, -2, "error_metatable");
 }
 
 /* ---- argument checks (luaL_check* with the user's position) ---------------- */
@@ -243,8 +438,8 @@ void vs_lua_check_keys(lua_State *L, int index, const char *fn, const char *what
                 vs_lua_push_key(L, key, key_len);
             else
                 lua_pushstring(L, luaL_typename(L, -3));
-            vs_lua_error(L, "%s: unknown %s '%s' (%ss: %s)", fn, what, lua_tostring(L, -1), what,
-                         lua_tostring(L, -2));
+            vs_lua_error_as(L, "input", lua_tostring(L, -1), "%s: unknown %s '%s' (%ss: %s)", fn,
+                            what, lua_tostring(L, -1), what, lua_tostring(L, -2));
         }
         lua_pop(L, 1);
     }
@@ -254,26 +449,29 @@ void vs_lua_check_numbers(lua_State *L, int index, const char *key, double *out,
                           int count, const char *what)
 {
     index = lua_absindex(L, index);
+    const char *field = lua_pushfstring(L, "%s.%s", what, key); /* named in the error value */
     int t = lua_getfield(L, index, key);
     if (t != LUA_TTABLE)
-        vs_lua_error(L, "%s.%s: expected a table of %d numbers, got %s", what, key, count,
-                   lua_typename(L, t));
+        vs_lua_error_as(L, "input", field, "%s: expected a table of %d numbers, got %s", field,
+                        count, lua_typename(L, t));
     lua_Integer len = luaL_len(L, -1);
     if (len != count)
-        vs_lua_error(L, "%s.%s: expected %d numbers, got %d", what, key, count, (int)len);
+        vs_lua_error_as(L, "input", field, "%s: expected %d numbers, got %d", field, count,
+                        (int)len);
     for (int i = 0; i < count; i++) {
         int ti = lua_rawgeti(L, -1, i + 1);
         int isnum;
         double v = lua_tonumberx(L, -1, &isnum);
         if (ti != LUA_TNUMBER || !isnum)
-            vs_lua_error(L, "%s.%s[%d]: expected a number, got %s", what, key, i + 1,
-                       ti == LUA_TSTRING ? lua_tostring(L, -1) : lua_typename(L, ti));
+            vs_lua_error_as(L, "input", field, "%s[%d]: expected a number, got %s", field, i + 1,
+                            ti == LUA_TSTRING ? lua_tostring(L, -1) : lua_typename(L, ti));
         if (!isfinite(v))
-            vs_lua_error(L, "%s.%s[%d] = %f is not a finite number", what, key, i + 1, v);
+            vs_lua_error_as(L, "input", field, "%s[%d] = %f is not a finite number", field, i + 1,
+                            v);
         out[i] = v;
         lua_pop(L, 1);
     }
-    lua_pop(L, 1);
+    lua_pop(L, 2);
 }
 
 double *vs_lua_check_array(lua_State *L, int index, size_t *n, const char *what)

@@ -35,11 +35,37 @@ void vs_lua_push_where(lua_State *L);
 /* Push the folder set by core.set_module_dir (or nil) and return it as a string. */
 const char *vs_lua_module_dir(lua_State *L);
 
-/* Raise err as a Lua error, with the user's position in front. Never returns. */
+/* Errors reach Lua as error values: tables of metatable "vehsim.error" with
+ *   class    "input", "io", "divergence", "interrupted", "memory", "internal"
+ *   message  the text without position
+ *   file, line  the user's position (vs_lua_where), when there is one
+ *   field    the field or option refused, where known
+ * tostring(e) (and e .. "text", e:find(...): string methods on that text)
+ * gives the one line "file:line: message" that vehsim always printed. vs_lua_push_error pushes one at the user's line. */
+#define VS_ERROR_MT "vehsim.error"
+void vs_lua_push_error(lua_State *L, const char *cls, const char *message, const char *field);
+/* err as an error value without a position (tostring is the bare message): a
+ * failure returned as a value, not raised (simulate_many's errors[i]). */
+void vs_lua_push_failure(lua_State *L, const vs_error *err);
+/* The class of the error at `index`: an error value's, "interrupted" for a
+ * plain string "...: interrupted" (a hook's), NULL for any other value. */
+const char *vs_lua_error_class(lua_State *L, int index);
+/* The vs_status of the error at `index` (vs_lua_error_class mapped back:
+ * VS_ERR_INPUT for "input" and for anything without a class), for C code
+ * that caught a Lua error and reports it as a vs_error. */
+vs_status vs_lua_error_status(lua_State *L, int index);
+/* Add core.raise(class, message [, field]), core.error_class(e) and
+ * core.error_metatable to the table on the stack (the Lua layer's util.fail). */
+void vs_lua_push_error_functions(lua_State *L);
+
+/* Raise err as an error value of its status's class (vs_status_class) at the
+ * user's line. Never returns. */
 int vs_lua_raise(lua_State *L, const vs_error *err);
 
-/* luaL_error with the user's position (see vs_lua_where). Never returns. */
+/* luaL_error with the user's position (see vs_lua_where), class "input". Never returns. */
 int vs_lua_error(lua_State *L, const char *fmt, ...);
+/* The same with a class and a field (NULL when none). Never returns. */
+int vs_lua_error_as(lua_State *L, const char *cls, const char *field, const char *fmt, ...);
 
 /* The argument errors of lauxlib ("bad argument #2 to 'simulate' (vehsim.route
  * expected, got string)") at the user's line: luaL_argerror names the frame

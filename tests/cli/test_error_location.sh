@@ -32,6 +32,12 @@ print(run:vdv4h "driver")' 2>&1 >/dev/null)
 check "-e: run method (comfort.lua) at line 4" starts "$err" "(command line):4: run:vdv4h: unknown target 'driver' ("
 check "-e: no module position" no_module "$err"
 
+err=$(VEHSIM_TRACEBACK=1 "$VEHSIM" -e 'vs.route.named "nope"' 2>&1 >/dev/null)
+check "-e, VEHSIM_TRACEBACK=1: an error value's line, then the traceback" \
+  starts "$err" "(command line):1: no route 'nope' ("
+contains_tb() { [[ "$1" == *"stack traceback:"* ]]; }
+check "-e, VEHSIM_TRACEBACK=1: the traceback is there" contains_tb "$err"
+
 err=$("$VEHSIM" -e 'print(pcall(vs.simulate, 1))' 2>/dev/null)
 check "-e: pcall gives the message at the pcall's line" \
   is "$err" "false	(command line):1: bad argument #1 to 'simulate' (vehsim.vehicle expected, got number)"
@@ -89,6 +95,14 @@ print(select(2, pcall(function() vs.route.named "nope" end)))' 2>&1)
   check "lua5.4: C argument error at the chunk's line" \
     is "$(sed -n 1p <<<"$err")" "(command line):2: bad argument #1 to 'simulate' (vehsim.vehicle expected, got number)"
   check "lua5.4: Lua-layer error at the chunk's line" starts "$(sed -n 2p <<<"$err")" "(command line):3: no route 'nope' ("
+  # an uncaught error value: lua5.4 prints it through its __tostring, the same one line
+  err=$("$LUA" -e "package.path = '$src/?.lua;$src/?/init.lua;' .. package.path
+                   package.cpath = '$cmod/?.so;' .. package.cpath" \
+               -e 'local vs = require "vehsim"
+vs.route.named "nope"' 2>&1); rc=$?
+  check "lua5.4: an uncaught error value exits 1" [ $rc -eq 1 ]
+  check "lua5.4: printed as its one line" contains "$err" ": (command line):2: no route 'nope' ("
+  check "lua5.4: one line" one_line "$err"
   # a relative package.path: the chunk names are "@vehsim/NAME.lua"
   err=$(cd "$src" && "$LUA" -e "package.path = '?.lua;?/init.lua'; package.cpath = '$cmod/?.so;' .. package.cpath" \
                              -e 'local vs = require "vehsim"

@@ -2,33 +2,30 @@
 -- class and a fragment that names the file and line, or the field or option.
 -- The C half (tests/c/test_hostile.c) asserts the core's vs_status exactly.
 --
--- How the class shows at the Lua level. Lua errors are plain strings (the
--- format stays as it is: many tests match fragments), so a row's class is
--- decided by which layer refused and is checked through the signature that
--- layer's messages carry:
---   format      a file was read but is malformed: the message names the file
---               and a line ("road.txt:2:", "line 10") or byte ("byte 300")
---   io          a file could not be read: "cannot open" / "No such file"
---   input       a value, table or option is refused: the message names the
---               field path or option ("axle2.tyre.radius", "option 'dt'") and no
---               file position of a data file
---   diverged    a simulation stopped: "t = <time> s" and the last state
---   noconverge  "no static equilibrium"
---   sandbox     a vehicle file did what data may not: "path:line:" of that file
---               and the name of what it reached for
--- Each row is { category, name, function, class, fragment [, fragment2] }.
+-- Each row names the kind of refusal; the error it raises must be an error
+-- value (vs.is(e, "error")) of the Lua class that kind maps to, checked on
+-- e.class, not on the text:
+--   format      a file was read but is malformed       -> "input", and the
+--               message names the file and a line or byte
+--   io          a file could not be read               -> "io"
+--   input       a value, table or option is refused    -> "input"
+--   diverged    a simulation stopped                   -> "divergence"
+--   noconverge  no static equilibrium                  -> "divergence"
+--   sandbox     a vehicle file did what data may not   -> "input", and the
+--               message names "path:line:" of that file
+-- Each row is { category, name, function, kind, fragment [, fragment2] }: the
+-- fragments name the field, option or file the row is about.
 package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
 
 local dir = T.outdir("hostile")
 local write = T.writer(dir)
 
-local SIGNATURE = {
+local CLASS = { format = "input", io = "io", input = "input", diverged = "divergence",
+                noconverge = "divergence", sandbox = "input" }
+-- the kinds whose message must also carry the data file's position
+local POSITION = {
   format = function(m) return m:find("%.%w+:%d+:") or m:find("line %d+") or m:find("byte %d+") end,
-  io = function(m) return m:find("cannot open", 1, true) or m:find("No such file", 1, true) end,
-  input = function(m) return not m:find("byte %d+") and not m:find("No such file", 1, true) end,
-  diverged = function(m) return m:find("t = [%d%.e%-+]+ s") end,
-  noconverge = function(m) return m:find("no static equilibrium", 1, true) end,
   sandbox = function(m) return m:find("%.lua:%d+:") end,
 }
 
@@ -37,9 +34,14 @@ local function row(category, name, fn, class, frag1, frag2)
   tally:add(category)
   local ok, err = pcall(fn)
   if ok then return T.ok(false, string.format("[%s] %s: no error raised (want %s)", category, name, class)) end
+  local want = assert(CLASS[class], class)
+  T.ok(vs.is(err, "error") and err.class == want,
+       string.format("[%s] %s: class %s, got %s (%q)", category, name, want,
+                     vs.is(err, "error") and err.class or type(err), tostring(err)))
   err = tostring(err)
-  local sig = assert(SIGNATURE[class], class)
-  T.ok(sig(err), string.format("[%s] %s: class %s, got %q", category, name, class, err))
+  if POSITION[class] then
+    T.ok(POSITION[class](err), string.format("[%s] %s: no file position in %q", category, name, err))
+  end
   T.ok(err:find(frag1, 1, true), string.format("[%s] %s: %q does not contain %q", category, name, err, frag1))
   if frag2 then
     T.ok(err:find(frag2, 1, true), string.format("[%s] %s: %q does not contain %q", category, name, err, frag2))
@@ -324,7 +326,7 @@ row(cat, "min below 2·ΔX", study { variables = { { links = { 24 }, min = 0.05,
 row(cat, "start outside the bounds", study { variables = { { links = { 24 }, min = 0.5, max = 2, start = 3 } } }, "input", "start 3 is outside")
 row(cat, "unknown parameter", study { variables = { { links = { "axle1.dampr.c1" }, min = 0.5, max = 2 } } }, "input", "variables[1]", "axle1.dampr.c1")
 row(cat, "NaN bound", study { variables = { { links = { 24 }, min = 0 / 0, max = 2 } } }, "input", "must be a finite number")
-row(cat, "unknown route name", study { scenarios = { { route = "no_such_road", speed = 20 } } }, "io", "no route 'no_such_road'", "no_such_road.lua")
+row(cat, "unknown route name", study { scenarios = { { route = "no_such_road", speed = 20 } } }, "input", "no route 'no_such_road'", "no_such_road.lua")
 row(cat, "zero speed", study { scenarios = { { route = bump, speed = 0 } } }, "input", "scenarios[1].speed must be a speed in km/h > 0")
 row(cat, "objective not a function", study { objective = 3 }, "input", "objective must be a function")
 row(cat, "no output", study { output = "" }, "input", "output must be a directory path")

@@ -1,8 +1,10 @@
 -- Hostile inputs, second round (issue 13), Lua half: untrusted files in the
 -- sandbox (vehicle and outline files: time, memory, one library call, what
 -- crosses back), physically impossible vehicles and runs, sizes. Each row
--- says what it attacks and asserts the message names the file and the limit
--- (or the field and value) — and, where it matters, how fast it was stopped.
+-- says what it attacks and asserts the error's class (e.class: "memory" for
+-- the memory rows, "io" for a missing file, else "input"), that the message
+-- names the file and the limit (or the field and value) — and, where it
+-- matters, how fast it was stopped.
 -- The C half is tests/c/test_hostile2.c; signals: tests/cli/test_hostile_signals.sh.
 package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
@@ -16,6 +18,9 @@ local function count(category) tally:add(category) end
 -- a loaded CI machine and the sanitizer builds: they separate "stopped" from
 -- "waited for" (the old attacks ran 8.6 s to over 11 minutes), not benchmarks.
 local SLACK = 5
+-- The error class each row must raise (e.class): its category's, or its own.
+local CLASS = { ["sandbox: memory"] = "memory" }
+local ROW_CLASS = { missing = "io" }
 local function row(category, name, fn, seconds, ...)
   seconds = seconds * SLACK
   count(category)
@@ -23,6 +28,10 @@ local function row(category, name, fn, seconds, ...)
   local ok, err = pcall(fn)
   local took = vs.wall_clock() - t0
   if ok then return T.ok(false, string.format("[%s] %s: no error raised", category, name)) end
+  local want = ROW_CLASS[name] or CLASS[category] or "input"
+  T.ok(vs.is(err, "error") and err.class == want,
+       string.format("[%s] %s: class %s, got %s (%q)", category, name, want,
+                     vs.is(err, "error") and err.class or type(err), tostring(err)))
   err = tostring(err)
   for _, frag in ipairs { ... } do
     T.ok(err:find(frag, 1, true), string.format("[%s] %s: %q does not contain %q", category, name, err, frag))
