@@ -69,8 +69,7 @@ static int map_number_or_table(lua_State *L, const vs_charac *ch,
             int isnum;
             double x = lua_tonumberx(L, -1, &isnum);
             if (!isnum)
-                return vs_lua_error(L, "bad argument #1 to 'eval' (entry %d is not a number)",
-                                  (int)i);
+                return vs_lua_argerror_in(L, 1, "eval", "entry %d is not a number", (int)i);
             lua_pop(L, 1);
             lua_pushnumber(L, fn(ch, x));
             lua_rawseti(L, -2, i);

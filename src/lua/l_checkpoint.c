@@ -13,7 +13,7 @@
 static int l_hash(lua_State *L)
 {
     size_t len;
-    const char *s = luaL_checklstring(L, 1, &len);
+    const char *s = vs_lua_check_lstring(L, 1, &len);
     char out[VS_CHECKPOINT_SEAL_LEN + 1];
     vs_checkpoint_seal(s, len, out);
     lua_pushstring(L, out);
@@ -23,7 +23,7 @@ static int l_hash(lua_State *L)
 static int l_seal(lua_State *L)
 {
     size_t len;
-    const char *s = luaL_checklstring(L, 1, &len);
+    const char *s = vs_lua_check_lstring(L, 1, &len);
     char out[VS_CHECKPOINT_SEAL_LEN + 1];
     vs_checkpoint_seal(s, len, out);
     lua_pushvalue(L, 1);
@@ -56,9 +56,9 @@ static void push_rows(lua_State *L, const double *v, size_t n, int width)
 static int l_read(lua_State *L)
 {
     size_t len;
-    const char *text = luaL_checklstring(L, 1, &len);
-    const char *name = luaL_checkstring(L, 2);
-    luaL_checktype(L, 3, LUA_TTABLE);
+    const char *text = vs_lua_check_lstring(L, 1, &len);
+    const char *name = vs_lua_check_string(L, 2);
+    vs_lua_check_table(L, 3);
     vs_checkpoint_layout lay = {0};
     lua_getfield(L, 3, "header");
     lay.header = lua_tostring(L, -1);

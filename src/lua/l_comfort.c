@@ -27,8 +27,8 @@ static double check_number_arg(lua_State *L, int arg, const char *fname, const c
     int isnum;
     double v = lua_tonumberx(L, arg, &isnum);
     if (!isnum)
-        vs_lua_error(L, "bad argument #%d to '%s' (%s: number expected, got %s)", arg, fname, what,
-                     luaL_typename(L, arg));
+        vs_lua_argerror_in(L, arg, fname, "%s: number expected, got %s", what,
+                           luaL_typename(L, arg));
     return v;
 }
 
@@ -37,12 +37,12 @@ static vs_weighting check_weighting(lua_State *L, int arg, const char *fname)
     if (lua_isnoneornil(L, arg))
         return VS_WEIGHTING_NONE;
     if (lua_type(L, arg) != LUA_TSTRING)
-        vs_lua_error(L, "bad argument #%d to '%s' (weighting: name expected, got %s)", arg, fname,
-                     luaL_typename(L, arg));
+        vs_lua_argerror_in(L, arg, fname, "weighting: name expected, got %s",
+                           luaL_typename(L, arg));
     vs_weighting w;
     vs_error err;
     if (vs_weighting_parse(vs_lua_check_text(L, arg, "weighting"), &w, &err) != VS_OK)
-        vs_lua_error(L, "bad argument #%d to '%s' (%s)", arg, fname, err.message);
+        vs_lua_argerror_in(L, arg, fname, "%s", err.message);
     return w;
 }
 
@@ -82,8 +82,8 @@ static int l_weight(lua_State *L)
     size_t n;
     double dt;
     if (lua_isnoneornil(L, 3))
-        return vs_lua_error(L, "bad argument #3 to 'weight' (weighting: name expected, got no value; "
-                               "use Wb, Wk, Wd, Wc, We, Wj, Wf or none)");
+        return vs_lua_argerror_in(L, 3, "weight", "weighting: name expected, got no value; "
+                                  "use Wb, Wk, Wd, Wc, We, Wj, Wf or none");
     double *a = weighted_record(L, "weight", &n, &dt);
     vs_lua_push_array(L, a, n);
     return 1;
@@ -144,8 +144,8 @@ static void running_options(lua_State *L, int arg, const char *fname, double *ta
     if (lua_isnoneornil(L, arg))
         return;
     if (!lua_istable(L, arg))
-        vs_lua_error(L, "bad argument #%d to '%s' (options: table expected, got %s)", arg, fname,
-                     luaL_typename(L, arg));
+        vs_lua_argerror_in(L, arg, fname, "options: table expected, got %s",
+                           luaL_typename(L, arg));
     *tau = vs_lua_opt_number_field(L, arg, "tau", 1.0, fname);
     int t = lua_getfield(L, arg, "integration");
     if (t != LUA_TNIL) {
@@ -191,9 +191,9 @@ static int l_evdv(lua_State *L)
     if (lua_type(L, 1) == LUA_TNUMBER) {
         double rms = lua_tonumber(L, 1), T = check_number_arg(L, 2, "evdv", "duration");
         if (!(rms >= 0.0) || !isfinite(rms))
-            return vs_lua_error(L, "bad argument #1 to 'evdv' (rms = %f must be >= 0)", rms);
+            return vs_lua_argerror_in(L, 1, "evdv", "rms = %f must be >= 0", rms);
         if (!(T > 0.0) || !isfinite(T))
-            return vs_lua_error(L, "bad argument #2 to 'evdv' (duration = %f must be > 0 s)", T);
+            return vs_lua_argerror_in(L, 2, "evdv", "duration = %f must be > 0 s", T);
         lua_pushnumber(L, vs_comfort_evdv(rms, T));
         return 1;
     }
@@ -231,7 +231,7 @@ static int l_combine(lua_State *L)
 static int l_response(lua_State *L)
 {
     if (lua_isnoneornil(L, 1))
-        return vs_lua_error(L, "bad argument #1 to 'response' (weighting: name expected, got no value)");
+        return vs_lua_argerror_in(L, 1, "response", "weighting: name expected, got no value");
     vs_weighting w = check_weighting(L, 1, "response");
     if (lua_istable(L, 2)) {
         size_t n;
@@ -284,8 +284,7 @@ static void spectrum_options(lua_State *L, const char *fname, const char *window
                              const char *detrend_dflt, vs_window *window, int *remove_mean)
 {
     if (!lua_isnoneornil(L, 3) && !lua_istable(L, 3))
-        vs_lua_error(L, "bad argument #3 to '%s' (options: table expected, got %s)", fname,
-                     luaL_typename(L, 3));
+        vs_lua_argerror_in(L, 3, fname, "options: table expected, got %s", luaL_typename(L, 3));
     vs_error err;
     if (vs_window_parse(string_option(L, 3, "window", window_dflt, fname), window, &err) != VS_OK)
         raise_in(L, fname, &err);

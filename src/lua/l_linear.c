@@ -23,7 +23,7 @@
 
 static vs_linear *check_linear(lua_State *L, int index)
 {
-    return luaL_checkudata(L, index, VS_LINEAR_MT);
+    return vs_lua_check_udata(L, index, VS_LINEAR_MT);
 }
 
 static const char *const linearise_options[] = {"equilibrium", "wheel_equation", "damping", NULL};
@@ -35,16 +35,16 @@ static int l_linearise(lua_State *L)
     vs_linear_options_default(&o);
     vs_error err;
     if (!lua_isnoneornil(L, 2)) {
-        luaL_checktype(L, 2, LUA_TTABLE);
+        vs_lua_check_table(L, 2);
         vs_lua_check_keys(L, 2, "linearise", "option", linearise_options);
         if (lua_getfield(L, 2, "equilibrium") != LUA_TNIL &&
-            vs_equilibrium_option_parse(luaL_checkstring(L, -1), &o.equilibrium, &err) != VS_OK)
+            vs_equilibrium_option_parse(vs_lua_check_string(L, -1), &o.equilibrium, &err) != VS_OK)
             return vs_lua_raise(L, &err);
         if (lua_getfield(L, 2, "damping") != LUA_TNIL &&
-            vs_linear_damping_parse(luaL_checkstring(L, -1), &o.damping, &err) != VS_OK)
+            vs_linear_damping_parse(vs_lua_check_string(L, -1), &o.damping, &err) != VS_OK)
             return vs_lua_raise(L, &err);
         if (lua_getfield(L, 2, "wheel_equation") != LUA_TNIL) {
-            const char *w = luaL_checkstring(L, -1);
+            const char *w = vs_lua_check_string(L, -1);
             if (strcmp(w, "thesis") == 0)
                 o.wheel_equation = VS_WHEEL_THESIS;
             else if (strcmp(w, "corrected") != 0)
@@ -157,7 +157,7 @@ static int lin_modes(lua_State *L)
 
 static int output_arg(lua_State *L, const vs_linear *lin, int arg, const char *fn)
 {
-    const char *name = luaL_checkstring(L, arg);
+    const char *name = vs_lua_check_string(L, arg);
     int k = vs_linear_output_index(lin, name);
     if (k < 0)
         return vs_lua_error(L, "%s: output = \"%s\" is not a channel of this vehicle (e.g. "
@@ -169,7 +169,7 @@ static int lin_frf(lua_State *L)
 {
     const vs_linear *lin = check_linear(L, 1);
     int k = output_arg(L, lin, 2, "frf");
-    double speed = luaL_checknumber(L, 3);
+    double speed = vs_lua_check_number(L, 3);
     size_t n;
     double *f = vs_lua_check_array(L, 4, &n, "frequencies");
     lua_createtable(L, (int)n, 0);
@@ -191,8 +191,8 @@ static int lin_ride(lua_State *L)
 {
     const vs_linear *lin = check_linear(L, 1);
     int k = output_arg(L, lin, 2, "ride_spectrum");
-    double speed = luaL_checknumber(L, 3);
-    luaL_checktype(L, 4, LUA_TTABLE);
+    double speed = vs_lua_check_number(L, 3);
+    vs_lua_check_table(L, 4);
     vs_road_psd p = {0};
     if (lua_getfield(L, 4, "n") != LUA_TNIL) {
         size_t nn, ng;
@@ -213,10 +213,10 @@ static int lin_ride(lua_State *L)
     }
     vs_weighting w = VS_WEIGHTING_NONE;
     vs_error err;
-    if (!lua_isnoneornil(L, 5) && vs_weighting_parse(luaL_checkstring(L, 5), &w, &err) != VS_OK)
+    if (!lua_isnoneornil(L, 5) && vs_weighting_parse(vs_lua_check_string(L, 5), &w, &err) != VS_OK)
         return vs_lua_raise(L, &err);
-    double n_low = luaL_optnumber(L, 6, VS_ISO8608_N_LOW), n_high = luaL_optnumber(L, 7, VS_ISO8608_N_HIGH);
-    lua_Integer count = luaL_optinteger(L, 8, 512);
+    double n_low = vs_lua_opt_number(L, 6, VS_ISO8608_N_LOW), n_high = vs_lua_opt_number(L, 7, VS_ISO8608_N_HIGH);
+    lua_Integer count = vs_lua_opt_integer(L, 8, 512);
     vs_ride_spectrum s;
     if (vs_linear_ride(lin, k, speed, &p, w, n_low, n_high, count > 0 ? (size_t)count : 0, &s, NULL,
                        &err) != VS_OK)
@@ -232,7 +232,7 @@ static int l_class_gd(lua_State *L)
 {
     double gd;
     vs_error err;
-    if (vs_iso8608_class_gd(luaL_checkstring(L, 1), &gd, &err) != VS_OK)
+    if (vs_iso8608_class_gd(vs_lua_check_string(L, 1), &gd, &err) != VS_OK)
         return vs_lua_raise(L, &err);
     lua_pushnumber(L, gd);
     return 1;
@@ -240,7 +240,7 @@ static int l_class_gd(lua_State *L)
 
 static int l_evdv(lua_State *L)
 {
-    lua_pushnumber(L, vs_comfort_evdv(luaL_checknumber(L, 1), luaL_checknumber(L, 2)));
+    lua_pushnumber(L, vs_comfort_evdv(vs_lua_check_number(L, 1), vs_lua_check_number(L, 2)));
     return 1;
 }
 

@@ -44,7 +44,7 @@ static long holder_pid(int fd)
 
 static int l_acquire(lua_State *L)
 {
-    const char *path = luaL_checkstring(L, 1);
+    const char *path = vs_lua_check_string(L, 1);
     dir_lock *l = lua_newuserdatauv(L, sizeof *l, 0);
     l->fd = -1;
     luaL_setmetatable(L, VS_LOCK_MT);

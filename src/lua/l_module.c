@@ -8,7 +8,7 @@
 /* core.is_terminal(fd): progress goes to stderr only when someone watches. */
 static int is_terminal(lua_State *L)
 {
-    lua_pushboolean(L, isatty((int)luaL_optinteger(L, 1, 2)));
+    lua_pushboolean(L, isatty((int)vs_lua_opt_integer(L, 1, 2)));
     return 1;
 }
 

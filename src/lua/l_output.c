@@ -19,7 +19,7 @@
 static int l_quote(lua_State *L)
 {
     size_t n;
-    const char *s = luaL_checklstring(L, 1, &n);
+    const char *s = vs_lua_check_lstring(L, 1, &n);
     luaL_Buffer b;
     size_t cap = VS_GNUPLOT_QUOTE_BOUND(n) + 1;
     char *out = luaL_buffinitsize(L, &b, cap);
@@ -30,7 +30,7 @@ static int l_quote(lua_State *L)
 static int l_path(lua_State *L)
 {
     size_t n, len;
-    const char *s = luaL_checklstring(L, 1, &n);
+    const char *s = vs_lua_check_lstring(L, 1, &n);
     luaL_Buffer b;
     size_t cap = VS_GNUPLOT_QUOTE_BOUND(n) + 1;
     char *out = luaL_buffinitsize(L, &b, cap);
@@ -51,7 +51,7 @@ static int fail(lua_State *L, const vs_error *err)
 static int l_begin(lua_State *L)
 {
     size_t n;
-    const char *path = luaL_checklstring(L, 1, &n);
+    const char *path = vs_lua_check_lstring(L, 1, &n);
     vs_error err = {0};
     if (memchr(path, '\0', n)) {
         vs_error_set(&err, VS_ERR_INPUT, "cannot write '%s': the name holds a NUL byte", path);
@@ -70,7 +70,7 @@ static int l_begin(lua_State *L)
 
 static int l_commit(lua_State *L)
 {
-    const char *write = luaL_checkstring(L, 1), *target = luaL_checkstring(L, 2);
+    const char *write = vs_lua_check_string(L, 1), *target = vs_lua_check_string(L, 2);
     vs_outfile o = {strdup(target), strdup(write), 1};
     vs_error err = {0};
     vs_status s = o.target && o.write ? vs_outfile_commit(&o, &err)

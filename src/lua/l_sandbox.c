@@ -513,7 +513,7 @@ static int l_run(lua_State *L)
 {
     const char *path = vs_lua_check_text(L, 1, "sandbox: path");
     const char *kind = vs_lua_check_text(L, 2, "sandbox: kind");
-    luaL_checktype(L, 3, LUA_TTABLE);
+    vs_lua_check_table(L, 3);
     double instructions = limit_field(L, 3, "instructions", 1e3, 1e15);
     double seconds = limit_field(L, 3, "seconds", 1e-3, 1e6);
     double memory = limit_field(L, 3, "memory", 1 << 20, 1e15);

@@ -306,7 +306,16 @@ int vs_lua_argerror(lua_State *L, int arg, const char *extramsg)
                 return vs_lua_error(L, "calling '%s' on bad self (%s)", name, extramsg);
         }
     }
-    return vs_lua_error(L, "bad argument #%d to '%s' (%s)", arg, name, extramsg);
+    return vs_lua_argerror_in(L, arg, name, "%s", extramsg);
+}
+
+int vs_lua_argerror_in(lua_State *L, int arg, const char *fname, const char *fmt, ...)
+{
+    va_list ap;
+    va_start(ap, fmt);
+    const char *msg = lua_pushvfstring(L, fmt, ap);
+    va_end(ap);
+    return vs_lua_error(L, "bad argument #%d to '%s' (%s)", arg, fname, msg);
 }
 
 static int type_error(lua_State *L, int arg, const char *tname)
@@ -359,6 +368,19 @@ lua_Integer vs_lua_check_integer(lua_State *L, int arg)
         type_error(L, arg, "number");
     }
     return v;
+}
+
+lua_Integer vs_lua_opt_integer(lua_State *L, int arg, lua_Integer dflt)
+{
+    return lua_isnoneornil(L, arg) ? dflt : vs_lua_check_integer(L, arg);
+}
+
+const char *vs_lua_check_lstring(lua_State *L, int arg, size_t *len)
+{
+    const char *s = lua_tolstring(L, arg, len);
+    if (!s)
+        type_error(L, arg, "string");
+    return s;
 }
 
 const char *vs_lua_check_string(lua_State *L, int arg)

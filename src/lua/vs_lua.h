@@ -73,12 +73,18 @@ int vs_lua_error_as(lua_State *L, const char *cls, const char *field, const char
  * layer passed the argument on. The bindings check arguments with these
  * instead of luaL_check*. vs_lua_argerror never returns. */
 int vs_lua_argerror(lua_State *L, int arg, const char *extramsg);
+/* The same wording for a function that names itself (a binding reached
+ * through a Lua wrapper's tail call has no name in the frame): "bad argument
+ * #arg to 'fname' (printf-style message)". The one argument-error path. */
+int vs_lua_argerror_in(lua_State *L, int arg, const char *fname, const char *fmt, ...);
 void *vs_lua_check_udata(lua_State *L, int arg, const char *tname);
 void vs_lua_check_table(lua_State *L, int arg);
 double vs_lua_check_number(lua_State *L, int arg);
 double vs_lua_opt_number(lua_State *L, int arg, double dflt);
 lua_Integer vs_lua_check_integer(lua_State *L, int arg);
 const char *vs_lua_check_string(lua_State *L, int arg);
+const char *vs_lua_check_lstring(lua_State *L, int arg, size_t *len);
+lua_Integer vs_lua_opt_integer(lua_State *L, int arg, lua_Integer dflt);
 /* The string at `index` for C (luaL_checklstring), refused when it holds a
  * NUL byte: C would silently cut "a.txt\0.crg" to "a.txt". Every name, path,
  * channel and keyword the bindings hand to the core goes through it;
