@@ -102,7 +102,7 @@ vs.equilibrium = simulation.equilibrium
 vs.simulate_many = simulation.simulate_many
 vs.workers = simulation.workers
 vs.legacy = require "vehsim.legacy"
-local ride = require "vehsim.comfort"  -- also adds run:vdv, run:vdv4h, run:psd, ...
+local ride = require "vehsim.comfort"
 vs.comfort, vs.spectrum = ride.comfort, ride.spectrum
 
 vs.plot = require "vehsim.plot"
@@ -112,6 +112,7 @@ vs.tyre = require "vehsim.tyre"  -- tyre contact rig tests; adds vs.plot.tyre_sw
 vs.show = require("vehsim.show").show
 vs.is = require("vehsim.util").is         -- vs.is(x, "run"): the one type table (vehsim.util.types)
 vs.report = require "vehsim.report"
+require "vehsim.run"  -- every run method beyond the binding's: run:vdv, run:report, run:csv, ...
 vs.animation = require "vehsim.animation"; vs.animate = vs.animation.animate  -- side-view GIFs
 vs.minimize = require "vehsim.minimize"  -- vs.minimize{ f =, x0 =, ... } (docs/reference.md)
 local linear = require "vehsim.linear"  -- linearised vehicle: modes, FRFs, spectral ride values

@@ -36,7 +36,6 @@ local fail = util.fail
 require "vehsim.plot_run" -- plot.channel_unit
 
 local M = {}
-local methods = core.run.methods
 
 -- ---- channel names, quantities, units -------------------------------------------------
 
@@ -268,13 +267,11 @@ function Report:write(basename)
   return written
 end
 
-function M.of(run, opts)
-  return make(run, check_opts(opts, "report"), 3)
+-- `what` names the caller in messages ("report", "run:report")
+function M.of(run, opts, what)
+  return make(run, check_opts(opts, what or "report"), 3)
 end
 
-function methods:report(opts)
-  return make(self, check_opts(opts, "run:report"), 3)
-end
 
 M.quantity = quantity
 M.default_channels = default_channels

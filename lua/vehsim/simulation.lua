@@ -1,14 +1,9 @@
--- vehsim.simulation — vs.simulate, vs.equilibrium, and the Lua methods of runs.
+-- vehsim.simulation — vs.simulate, vs.equilibrium (the methods of runs are in run.lua).
 --
 -- local run = vs.simulate(vehicle, route, { speed = 30 (km/h), dt = 0.001,
 --     output_dt = 0.01, t_end = until the last axle has crossed the route (25 s without one),
 --     tyre = "point", equilibrium = "equal_springs_reset_bumpstops",
 --     initial = { q = {...}, qd = {...} } })
--- run:channel "cg.az", run:rms "cg.az", run:min(name, t0, t1), run:max, run:mean
--- run:criterion(n)          the thesis's criterion n (1-172, docs/legacy-numbers.md)
--- run:csv(path [, names])   channels as CSV (all by default), written atomically
--- run:rcd(path)             the thesis's ride-comfort file: time, CG acc, pitch acc, MP1, MP2
--- run:summary(), run:equilibrium()
 -- vs.equilibrium(vehicle [, option [, route]]) -> report (prints as a table)
 -- vs.simulate_many{ {vehicle, route, opts}, ... } -> runs, errors (in parallel)
 -- vs.workers([n])
@@ -19,7 +14,6 @@ local util = require "vehsim.util"
 local fail = util.fail
 
 local M = {}
-local methods = core.run.methods
 
 -- ---- equilibrium reports ----------------------------------------------------
 
@@ -60,6 +54,7 @@ function Report.__tostring(r)
 end
 
 local function as_report(t) return setmetatable(t, Report) end
+M.equilibrium_report = as_report -- for run:equilibrium (run.lua)
 
 function M.equilibrium(vehicle, option, route)
   return as_report(core.run.equilibrium(vehicle, option, route))
@@ -148,89 +143,6 @@ end
 function M.workers(n)
   if n == nil then return core.run.workers() end
   return core.run.set_workers(n)
-end
-
-local raw_equilibrium = methods.equilibrium
-function methods:equilibrium() return as_report(raw_equilibrium(self)) end
-
--- ---- statistics ---------------------------------------------------------------
-
-for _, stat in ipairs { "rms", "min", "max", "mean" } do
-  methods[stat] = function(self, name, t0, t1) return self:stats(name, t0, t1)[stat] end
-end
-
--- Names of the run's measuring points, in the vehicle's order.
-function methods:points()
-  local names, seen = {}, {}
-  for _, ch in ipairs(self:channels()) do
-    local p = ch:match "^(.-)%.az$"
-    if p and p ~= "cg" and not p:match "^wheel%d$" and not seen[p] then
-      seen[p] = true
-      names[#names + 1] = p
-    end
-  end
-  return names
-end
-
-function methods:axles()
-  local n = 0
-  for _, ch in ipairs(self:channels()) do
-    if ch:match "^axle%d+%.deflection$" then n = n + 1 end
-  end
-  return n
-end
-
-function methods:criterion(n, t0, t1)
-  local c = legacy.criterion(n, self:axles(), self:points())
-  if c.stat == "vdv4h" then
-    if not self.vdv4h then
-      fail("criterion %d (VDV 4 h) needs the ride-comfort module, not available yet", n)
-    end
-    return self:vdv4h(c.target, t0, t1)
-  end
-  return self:stats(c.channel, t0, t1)[c.stat]
-end
-
--- ---- files ---------------------------------------------------------------------
-
-local function write_columns(path, run, names, sep, header)
-  local columns = {}
-  for i, name in ipairs(names) do columns[i] = run:channel(name) end
-  files.write(path, function(f)
-    if header then f:write(header(names), "\n") end
-    local n, fmt = run:count(), {}
-    for i = 1, #names do fmt[i] = "%.10g" end
-    local line_fmt = table.concat(fmt, sep) .. "\n"
-    local values = {}
-    for k = 1, n do
-      for i = 1, #columns do values[i] = columns[i][k] end
-      f:write(line_fmt:format(table.unpack(values)))
-    end
-  end)
-  return path
-end
-
-local function check_path(fn, path)
-  if type(path) ~= "string" or path == "" then fail("%s: expected a file name, got %s", fn, type(path)) end
-end
-
-function methods:csv(path, names)
-  check_path("run:csv", path)
-  if names ~= nil and type(names) ~= "table" then fail("run:csv: names must be a list of channel names") end
-  local list = { table.unpack(names or self:channels()) } -- the caller's table stays as it was
-  if list[1] ~= "time" then table.insert(list, 1, "time") end
-  names = list
-  return write_columns(path, self, names, ",", function(ns) return table.concat(ns, ",") end)
-end
-
--- Vehsim2d's .rcd file: time, CG vertical acc, CG pitch acc, MP1 acc, MP2 acc,
--- whitespace-separated (thesis §3.13).
-function methods:rcd(path)
-  check_path("run:rcd", path)
-  local points = self:points()
-  if #points < 2 then fail("rcd: the vehicle needs two measuring points (MP1, MP2)") end
-  local names = { "time", "cg.az", "pitch.acc", points[1] .. ".az", points[2] .. ".az" }
-  return write_columns(path, self, names, " ", nil)
 end
 
 return M
