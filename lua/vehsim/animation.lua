@@ -326,7 +326,11 @@ function M.frame_geometry(run, k, opts)
   return frame(P, geometry, k)
 end
 
-function M.animate(run, file, opts)
+-- M.animate in its phases: check the arguments, the outline, the output
+-- instants to draw, the view (what is on screen), the gnuplot script, render.
+
+-- Phase 1: the arguments. Returns the file's extension, opts and the route.
+local function check_animate(run, file, opts)
   if not util.is(run, "run") then fail("run must be a simulation run") end
   if type(file) ~= "string" then fail("file must be a .gif or .png path") end
   local ext = file:match "%.(%w+)$"
@@ -339,21 +343,27 @@ function M.animate(run, file, opts)
   end
   local route = opts.route or debug.getuservalue(run, 1)
   if type(route) ~= "userdata" then fail("the run has no route (simulated without one?): give opts.route") end
+  return ext, opts, route
+end
 
-  local P = prepare(run, opts)
+-- Phase 2: the outline: a file's, the caller's table, or the default.
+local function animation_geometry(P, opts)
   local geometry = opts.geometry
   if type(geometry) == "string" then
     local ok, g = pcall(M.load_geometry, geometry)
     if not ok then util.reraise(g, "vs.animate: %s", (util.message(g):gsub("^vs%.animation%.load_geometry: ", ""))) end
-    geometry = g
+    return g
   elseif geometry ~= nil then
     local ok, e = pcall(M.check_geometry, geometry, "opts.geometry")
     if not ok then util.reraise(e, "vs.animate: %s", util.message(e)) end
-  else
-    geometry = default_geometry(P.vehicle, P.stations)
+    return geometry
   end
+  return default_geometry(P.vehicle, P.stations)
+end
 
-  -- the output instants to draw
+-- Phase 3: the output instants to draw (one, nearest opts.at, for a .png),
+-- their number checked, and the GIF's frame delay (1/100 s).
+local function frame_instants(P, ext, opts)
   local time = P.time
   local dt_out = #time > 1 and (time[2] - time[1]) or 0.01
   local from, to = opts.from or time[1], opts.to or time[#time]
@@ -380,8 +390,15 @@ function M.animate(run, file, opts)
   end
   local delay = opts.delay or (opts.fps and 100 / opts.fps) or (every * dt_out * 100)
   delay = math.max(1, math.floor(delay + 0.5))
+  return ks, every, delay
+end
 
-  -- view: geometry extent along x and up
+-- Phase 4: the view: the picture's size and margins, the window along the
+-- road (following the vehicle or fixed) and the height range, wide enough
+-- for the vehicle at equal scales on both axes.
+local function animation_view(P, geometry, route, ks, opts)
+  local time = P.time
+  -- geometry extent along x and up
   local gx0, gx1, gy1 = math.huge, -math.huge, -math.huge
   for _, set in ipairs(geometry) do
     for j = 1, #set.x do
@@ -431,9 +448,16 @@ function M.animate(run, file, opts)
       view.a, view.b = mid - width / 2, mid + width / 2
     end
   end
-  view.width, view.ylo = width, ylo
-  local yhi = ylo + yspan
+  view.width, view.ylo, view.yhi = width, ylo, ylo + yspan
+  view.W, view.H, view.margins = W, H, { lm, rm, bm, tm }
+  return view
+end
 
+-- Phase 5: the gnuplot script, its "set output" line left for G.render to fill.
+-- Returns the lines and the index of that line.
+local function animation_script(P, geometry, route, ks, view, ext, delay, opts)
+  local W, H = view.W, view.H
+  local lm, rm, bm, tm = table.unpack(view.margins)
   local title = opts.title or string.format("%s, %g km/h%s", P.vehicle.name, P.speed * 3.6,
                                             P.k ~= 1 and string.format(" (vertical motion ×%g)", P.k) or "")
   local L = {}
@@ -451,7 +475,7 @@ function M.animate(run, file, opts)
   L[#L + 1] = "set title " .. quote(title)
   L[#L + 1] = "set xlabel 'distance along the road (m)'"
   L[#L + 1] = "set ylabel " .. quote(P.k ~= 1 and string.format("height (m; motion ×%g)", P.k) or "height (m)")
-  L[#L + 1] = string.format("set yrange [%s:%s]", num(ylo), num(yhi))
+  L[#L + 1] = string.format("set yrange [%s:%s]", num(view.ylo), num(view.yhi))
   L[#L + 1] = "set grid lc rgb '#e0e0e0'"
   L[#L + 1] = "set style fill solid 1.0"
   L[#L + 1] = "unset key"
@@ -459,13 +483,24 @@ function M.animate(run, file, opts)
     frame_script(L, P, geometry, frame(P, geometry, k), view, route, opts)
   end
   L[#L + 1] = "set output"
+  return L, output_line
+end
+
+function M.animate(run, file, opts)
+  local ext, route
+  ext, opts, route = check_animate(run, file, opts)
+  local P = prepare(run, opts)
+  local geometry = animation_geometry(P, opts)
+  local ks, every, delay = frame_instants(P, ext, opts)
+  local view = animation_view(P, geometry, route, ks, opts)
+  local L, output_line = animation_script(P, geometry, route, ks, view, ext, delay, opts)
   local written, why = G.render(function(output)
     L[output_line] = "set output " .. output
     return table.concat(L, "\n") .. "\n"
   end, file)
   if not written then fail("%s", util.message(why)) end
-  return file, { frames = #ks, delay = delay, size = { W, H }, width = width, from = time[ks[1]],
-                 to = time[ks[#ks]], every = every }
+  return file, { frames = #ks, delay = delay, size = { view.W, view.H }, width = view.width,
+                 from = P.time[ks[1]], to = P.time[ks[#ks]], every = every }
 end
 
 M.animate_run = M.animate

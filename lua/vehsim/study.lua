@@ -372,7 +372,13 @@ local function check_variables_act(vars, scenarios)
   end
 end
 
-function M.optimise(study)
+-- M.optimise in its phases: check the study (nothing touched yet), open the
+-- output directory and its checkpoint, build the problem (the batch of
+-- evaluations and the progress lines), run the optimiser, write the results.
+
+-- Phase 1: every input checked, the optimiser's own checks included, before
+-- the output directory is touched. Returns the study's plan.
+local function check_study(study)
   if type(study) ~= "table" then fail("expected a table { vehicle =, scenarios =, variables =, ... }") end
   check_fields(study, STUDY_FIELDS, "study")
   local v = study.vehicle
@@ -406,68 +412,77 @@ function M.optimise(study)
   end
   local constraints = constraint.parse(study.constraints, scenarios, fail)
   if type(study.output) ~= "string" or study.output == "" then fail("output must be a directory path") end
-  local dir = study.output
   if study.workers then V().workers(study.workers) end
   local progress = study.progress
   if progress == nil then progress = core.is_terminal(2) end
 
   local x0, lower, upper = {}, {}, {}
   for k, var in ipairs(vars) do x0[k], lower[k], upper[k] = var.start, var.min, var.max end
-  local core_opts, steps = { fd_step = dx, floor = 2 * dx }, {}
+  local core_opts = { fd_step = dx, floor = 2 * dx }
   -- NLopt's own tolerances are never met on ΔX = 0.05 differences of simulated
   -- VDVs (SLSQP ran past 21 000 simulations on the demo study): a cap unless
   -- the study sets one
   if method:find "^nlopt" then core_opts.max_evaluations = 2000 end
   for key, value in pairs(opts) do core_opts[OPTION_NAMES[key]] = value end
   core_opts.fd_step = dx
-  -- the optimiser's own checks (every option's range, the bounds) before the
-  -- output directory is touched
   local ok_opts, why = pcall(core.optim.minimize, { batch = function() end, check = true, x0 = x0,
                                                     lower = lower, upper = upper, method = method,
                                                     options = core_opts,
                                                     constraints = { inequality = #constraints } })
   if not ok_opts then fail("%s", study_option_names(tostring(why)):gsub("^.-minimize: ", "")) end
+  return { vehicle = v, opts = opts, method = method, vars = vars, scenarios = scenarios,
+           objective = objective, constraints = constraints, dir = study.output, progress = progress,
+           x0 = x0, lower = lower, upper = upper, core_opts = core_opts,
+           ctx = { vehicle = v, vars = vars, scenarios = scenarios, objective = objective,
+                   constraints = constraints, label = "optimise" } }
+end
 
-  local ctx = { vehicle = v, vars = vars, scenarios = scenarios, objective = objective,
-                constraints = constraints, label = "optimise" }
-  -- the output directory and its checkpoint: the points already evaluated,
-  -- trusted only when every input is unchanged and the first one re-evaluates
-  -- to the same bits
-  local ck <close> = checkpoint.open {
-    label = "optimise", dir = dir, resume = study.resume,
+-- Phase 2: the output directory and its checkpoint: the points already
+-- evaluated, trusted only when every input is unchanged and the first one
+-- re-evaluates to the same bits. Returns the checkpoint and the cache of
+-- evaluated points (hexs(x) -> { f, g }).
+local function open_output(study, plan)
+  local ck = checkpoint.open {
+    label = "optimise", dir = plan.dir, resume = study.resume,
     identity = identity.study { objective = study.criteria or study.objective,
-                                           constraints = study.constraints or {}, vehicle = v,
-                                           scenarios = scenarios, variables = vars, bounds = true, start = true,
-                                           method = method, options = opts },
-    table = "history.csv", layout = history_layout(vars, constraints),
+                                           constraints = study.constraints or {}, vehicle = plan.vehicle,
+                                           scenarios = plan.scenarios, variables = plan.vars, bounds = true, start = true,
+                                           method = plan.method, options = plan.opts },
+    table = "history.csv", layout = history_layout(plan.vars, plan.constraints),
     streams = { { name = "lfopc.grf", keep = grf_keep } },
   }
-  local cache, rows = {}, ck.lines
+  local cache = {}
   for _, row in ipairs(ck.rows) do cache[hexs(row.x)] = { f = row.f, g = row.g } end
-  ck:probe(function(x) return M.evaluate(ctx, { x })[1] end)
+  ck:probe(function(x) return M.evaluate(plan.ctx, { x })[1] end)
+  return ck, cache
+end
 
+-- The manifest of a running study (what, with which inputs, since when).
+local function start_manifest(plan, ck)
   local var_desc, scen_desc = {}, {}
-  for k, var in ipairs(vars) do
+  for k, var in ipairs(plan.vars) do
     var_desc[k] = { name = var.name, min = var.min, max = var.max, start = var.start, paths = var.paths }
   end
-  for k, s in ipairs(scenarios) do
+  for k, s in ipairs(plan.scenarios) do
     scen_desc[k] = { name = s.name, route = s.route_name, route_hash = ck:component("scenarios[" .. k .. "].route"),
                      speed = s.speed, weight = s.weight, options = s.options }
   end
   local started = os.time()
-  local manifest = {
+  return {
     vehsim = V().version, script = arg and arg[0] or "(interactive)", arguments = arg and { table.unpack(arg) } or {},
-    vehicle = { name = v.name, hash = identity.vehicle_hash(v) }, variables = var_desc,
-    scenarios = scen_desc, method = method, options = opts, workers = V().workers(), status = "running",
+    vehicle = { name = plan.vehicle.name, hash = identity.vehicle_hash(plan.vehicle) }, variables = var_desc,
+    scenarios = scen_desc, method = plan.method, options = plan.opts, workers = V().workers(), status = "running",
     started = os.date("!%Y-%m-%dT%H:%M:%SZ", started), resumed = ck.resumed and #ck.rows or nil,
     probe = ck.probe_seconds and { x = ck.rows[1].x, seconds = ck.probe_seconds } or nil,
   }
-  local function write_manifest() ck:write_manifest(manifest) end
-  write_manifest()
-  ck:start()
+end
 
-  -- evaluate points: simulations for the new ones in one parallel batch
-  local simulations, evaluations, cached_hits = 0, #rows, 0
+-- Phase 3: the problem the optimiser sees. batch(points) evaluates points
+-- (simulations for the new ones in one parallel batch; each recorded in
+-- lfopc.grf and history.csv); report(info) is the progress line. The counts
+-- go in `count` (simulations, evaluations, cached_hits).
+local function build_problem(plan, ck, cache, count)
+  local vars, scenarios = plan.vars, plan.scenarios
   local t0 = V().wall_clock()
 
   local function batch(points)
@@ -476,25 +491,25 @@ function M.optimise(study)
       local key = hexs(x)
       if cache[key] then
         out[i] = { f = cache[key].f, g = cache[key].g }
-        cached_hits = cached_hits + 1
+        count.cached_hits = count.cached_hits + 1
       else
         todo[#todo + 1] = i
         fresh[#fresh + 1] = x
       end
     end
     if #fresh == 0 then return out end
-    local results = M.evaluate(ctx, fresh)
-    simulations = simulations + #fresh * #scenarios
+    local results = M.evaluate(plan.ctx, fresh)
+    count.simulations = count.simulations + #fresh * #scenarios
     for t, i in ipairs(todo) do
       local x, F, g, terms = points[i], results[t].f, results[t].g, results[t].terms
       out[i] = { f = F, g = g, terms = terms }
       local key = hexs(x)
       cache[key] = out[i]
-      evaluations = evaluations + 1
+      count.evaluations = count.evaluations + 1
       -- lfopc.grf first, then the row of history.csv (the checkpoint): a kill
       -- between them leaves a record too many in lfopc.grf, cut on resume
       ck:write("lfopc.grf", grf_record(F, terms, x))
-      local cells = { tostring(evaluations), key, string.format("%a", F), hexs(g) }
+      local cells = { tostring(count.evaluations), key, string.format("%a", F), hexs(g) }
       for k = 1, #vars do cells[#cells + 1] = string.format("%.10g", x[k]) end
       cells[#cells + 1] = string.format("%.10g", F)
       for j = 1, #g do cells[#cells + 1] = string.format("%.10g", g[j]) end
@@ -508,7 +523,7 @@ function M.optimise(study)
   -- while nothing is feasible), gradient norm, simulations, wall time and
   -- rate (an iterative method has no honest ETA: max_steps bounds each phase)
   local function report(info)
-    if not progress then return end
+    if not plan.progress then return end
     local elapsed = V().wall_clock() - t0
     local whole = math.floor(elapsed)
     local answer = not info.best_x and ""
@@ -516,57 +531,71 @@ function M.optimise(study)
       or string.format("  no feasible point yet (least violation %.3g)", info.best_violation)
     io.stderr:write(string.format("[%s] phase %d step %d  F = %.6g%s  |grad F| = %.3g  simulations %d%s  " ..
                                   "elapsed %d:%02d  %.0f simulations/min\n", info.method, info.phase, info.step,
-                                  info.f, answer, info.grad_norm, simulations,
-                                  cached_hits > 0 and string.format(" (+%d from the checkpoint)", cached_hits) or "",
-                                  whole // 60, whole % 60, elapsed > 0 and simulations * 60 / elapsed or 0))
+                                  info.f, answer, info.grad_norm, count.simulations,
+                                  count.cached_hits > 0 and string.format(" (+%d from the checkpoint)", count.cached_hits) or "",
+                                  whole // 60, whole % 60, elapsed > 0 and count.simulations * 60 / elapsed or 0))
   end
+  return batch, report
+end
 
-  local ok, result = pcall(core.optim.minimize, {
-    batch = batch, constraints = { inequality = #constraints }, x0 = x0, lower = lower, upper = upper,
-    method = method, options = core_opts, progress = steps_into(steps, report),
-  })
-  if not ok then
-    local message = study_option_names(tostring(result))
-    manifest.status = interrupt.is(result) and "interrupted" or "failed"
-    manifest.error = message
-    manifest.finished = os.date("!%Y-%m-%dT%H:%M:%SZ")
-    manifest.simulations = simulations
-    -- what is known so far (best effort: a full disk must not hide the first failure)
-    pcall(ck.close_files, ck)
-    pcall(files.write, dir .. "/lfopc.out", function(f)
-      assert(f:write(minimize.lfopc_out { history = steps, inequality = {} }))
-      assert(f:write(string.format("STOPPED (%s) AFTER %d EVALUATIONS: THE RUN IS INCOMPLETE\n",
-                                   manifest.status, evaluations)))
-    end)
-    pcall(write_manifest)
-    if manifest.status == "interrupted" then
-      util.fail("optimise: interrupted after %d evaluations; they are kept in %s — run again " ..
-                "with resume = true to continue", evaluations, ck.table_path)
-    end
-    error(util.is(result, "error") and util.with_message(result, study_option_names(result.message)) or message, 0)
+-- Phase 4 on failure: what is known so far goes to disk (best effort: a full
+-- disk must not hide the first failure), then the error goes on up.
+local function record_failure(plan, ck, manifest, steps, count, result)
+  local message = study_option_names(tostring(result))
+  manifest.status = interrupt.is(result) and "interrupted" or "failed"
+  manifest.error = message
+  manifest.finished = os.date("!%Y-%m-%dT%H:%M:%SZ")
+  manifest.simulations = count.simulations
+  pcall(ck.close_files, ck)
+  pcall(files.write, plan.dir .. "/lfopc.out", function(f)
+    assert(f:write(minimize.lfopc_out { history = steps, inequality = {} }))
+    assert(f:write(string.format("STOPPED (%s) AFTER %d EVALUATIONS: THE RUN IS INCOMPLETE\n",
+                                 manifest.status, count.evaluations)))
+  end)
+  pcall(ck.write_manifest, ck, manifest)
+  if manifest.status == "interrupted" then
+    util.fail("optimise: interrupted after %d evaluations; they are kept in %s — run again " ..
+              "with resume = true to continue", count.evaluations, ck.table_path)
   end
+  error(util.is(result, "error") and util.with_message(result, study_option_names(result.message)) or message, 0)
+end
+
+-- Phase 4: the optimiser over the problem. Returns its result (a minimize.Result).
+local function run_optimiser(plan, ck, cache, manifest, count)
+  local steps = {}
+  local batch, report = build_problem(plan, ck, cache, count)
+  local ok, result = pcall(core.optim.minimize, {
+    batch = batch, constraints = { inequality = #plan.constraints }, x0 = plan.x0, lower = plan.lower,
+    upper = plan.upper, method = plan.method, options = plan.core_opts, progress = steps_into(steps, report),
+  })
+  if not ok then record_failure(plan, ck, manifest, steps, count, result) end
   -- the last record of lfopc.grf is the answer (its F and X), as in lfopc.out
   -- (cut again on resume, which keeps only the evaluations' records)
   local answer = cache[hexs(result.x)]
   ck:write("lfopc.grf", grf_record(result.f, answer and answer.terms, result.x))
   ck:close_files() -- checked: the checkpoint is whole on disk
-  result = setmetatable(result, minimize.Result)
+  return setmetatable(result, minimize.Result)
+end
 
-  -- results and files
-  local best_vehicle = vehicle_at(ctx, result.x)
+-- Phase 5: the optimised vehicle, lfopc.out, the finished manifest, the
+-- plots and the baseline-vs-optimum comparison. Returns the study's answer.
+local function write_results(plan, ck, cache, manifest, count, result)
+  local dir, v = plan.dir, plan.vehicle
+  local best_vehicle = vehicle_at(plan.ctx, result.x)
   best_vehicle:save(dir .. "/optimised_vehicle.lua")
   files.write(dir .. "/lfopc.out", function(f) f:write(minimize.lfopc_out(result)) end)
-  local baseline_f = cache[hexs(x0)] and cache[hexs(x0)].f
+  local baseline_f = cache[hexs(plan.x0)] and cache[hexs(plan.x0)].f
   manifest.status = "finished"
   manifest.finished = os.date("!%Y-%m-%dT%H:%M:%SZ")
-  manifest.simulations = simulations
-  manifest.evaluations = evaluations
+  manifest.simulations = count.simulations
+  manifest.evaluations = count.evaluations
   manifest.result = { x = result.x, f = result.f, baseline_f = baseline_f, converged = result.converged,
                       feasible = result.feasible, reason = result.reason, constraints = result.inequality }
-  write_manifest()
-  local best = { x = result.x, f = result.f, baseline_f = baseline_f, vehicle = best_vehicle, history = rows,
-                 simulations = simulations, evaluations = evaluations, result = result, output = dir,
-                 variables = vars, scenarios = scenarios, objective = objective, constraints = constraints }
+  ck:write_manifest(manifest)
+  local best = { x = result.x, f = result.f, baseline_f = baseline_f, vehicle = best_vehicle, history = ck.lines,
+                 simulations = count.simulations, evaluations = count.evaluations, result = result, output = dir,
+                 variables = plan.vars, scenarios = plan.scenarios, objective = plan.objective,
+                 constraints = plan.constraints }
   M.write_plots(best, v)
   setmetatable(best, M.Best)
   -- the final comparison: baseline vs optimum on every scenario (Table 4.3 report)
@@ -574,6 +603,17 @@ function M.optimise(study)
   local ok_cmp, err_cmp = interrupt.pcall(best.compare, best, v)
   if not ok_cmp then io.stderr:write("optimise: comparison not written: ", tostring(err_cmp), "\n") end
   return best
+end
+
+function M.optimise(study)
+  local plan = check_study(study)
+  local ck <close>, cache = open_output(study, plan)
+  local manifest = start_manifest(plan, ck)
+  ck:write_manifest(manifest)
+  ck:start()
+  local count = { simulations = 0, evaluations = #ck.lines, cached_hits = 0 }
+  local result = run_optimiser(plan, ck, cache, manifest, count)
+  return write_results(plan, ck, cache, manifest, count, result)
 end
 
 -- ---- after the optimisation: plots and comparisons -----------------------------------------
@@ -744,7 +784,11 @@ local function sweep_values(var, where)
   return values
 end
 
-function M.sweep(spec)
+-- M.sweep in its phases: check the spec, open sweep.csv (the checkpoint),
+-- evaluate the grid a row at a time, then the map and its plot.
+
+-- Phase 1: every input checked. Returns the sweep's plan.
+local function check_sweep(spec)
   if type(spec) ~= "table" then fail("sweep: expected a table") end
   check_fields(spec, SWEEP_FIELDS, "sweep")
   local v = spec.vehicle
@@ -769,39 +813,45 @@ function M.sweep(spec)
   else fail("sweep: objective must be a function of the runs (or give criteria)") end
   if type(spec.output) ~= "string" then fail("sweep: output must be a directory path") end
   if spec.workers then V().workers(spec.workers) end
-  local dir = spec.output
-  local ctx = { vehicle = v, vars = vars, scenarios = scenarios, objective = objective, label = "sweep" }
+  return { vehicle = v, vars = vars, axes = axes, scenarios = scenarios, dir = spec.output,
+           ctx = { vehicle = v, vars = vars, scenarios = scenarios, objective = objective, label = "sweep" } }
+end
 
-  -- sweep.csv is the checkpoint: the identity covers what decides the numbers
-  -- at a point X, not the grid, so a refined grid of the same sweep reuses it
+-- Phase 2: sweep.csv is the checkpoint: the identity covers what decides the
+-- numbers at a point X, not the grid, so a refined grid of the same sweep
+-- reuses it. Returns the checkpoint and the points done (hexs(x) -> F).
+local function open_sweep(spec, plan)
   local head = { "x_exact", "F_exact" }
-  for _, var in ipairs(vars) do head[#head + 1] = var.name end
+  for _, var in ipairs(plan.vars) do head[#head + 1] = var.name end
   head[#head + 1] = "F"
   head[#head + 1] = "check"
-  local ck <close> = checkpoint.open {
-    label = "sweep", dir = dir, resume = spec.resume,
-    identity = identity.study { objective = spec.criteria or spec.objective, vehicle = v,
-                                           scenarios = scenarios, variables = vars },
-    table = "sweep.csv", layout = { header = table.concat(head, ","), x_cell = 1, n_x = #vars, f_cell = 2 },
+  local ck = checkpoint.open {
+    label = "sweep", dir = plan.dir, resume = spec.resume,
+    identity = identity.study { objective = spec.criteria or spec.objective, vehicle = plan.vehicle,
+                                           scenarios = plan.scenarios, variables = plan.vars },
+    table = "sweep.csv", layout = { header = table.concat(head, ","), x_cell = 1, n_x = #plan.vars, f_cell = 2 },
   }
-  local csv_path = ck.table_path
   local done = {}
   for _, row in ipairs(ck.rows) do done[hexs(row.x)] = row.f end
-  ck:probe(function(x) return M.evaluate(ctx, { x })[1] end)
-  local manifest = { vehsim = V().version, script = arg and arg[0] or "(interactive)", axes = axes,
-                     status = "running", started = os.date("!%Y-%m-%dT%H:%M:%SZ"),
-                     resumed = ck.resumed and #ck.rows or nil }
-  ck:write_manifest(manifest)
-  ck:start()
-  local ny = #vars == 2 and #axes[2] or 1
-  local function point(i, j) return #vars == 2 and { axes[1][i], axes[2][j] } or { axes[1][i] } end
-  local ones = {}
-  for k = 1, #vars do ones[k] = 1 end
-  -- a row at a time (plus the baseline first): parallel, and the file grows as it goes
+  ck:probe(function(x) return M.evaluate(plan.ctx, { x })[1] end)
+  return ck, done
+end
+
+-- The grid's point (i, j) (j = 1 for one variable).
+local function grid_point(plan, i, j)
+  local axes = plan.axes
+  return #plan.vars == 2 and { axes[1][i], axes[2][j] } or { axes[1][i] }
+end
+
+-- Phase 3: the grid a row at a time (the baseline X = 1 first): each row in
+-- parallel, sweep.csv growing as it goes. On failure the manifest says so and
+-- the error goes on up. Returns the number of points evaluated here.
+local function evaluate_grid(spec, plan, ck, done, manifest, ones)
+  local axes, ny = plan.axes, #plan.vars == 2 and #plan.axes[2] or 1
   local rows = { { ones } }
   for j = 1, ny do
     local row = {}
-    for i = 1, #axes[1] do row[i] = point(i, j) end
+    for i = 1, #axes[1] do row[i] = grid_point(plan, i, j) end
     rows[#rows + 1] = row
   end
   local t0 = V().wall_clock()
@@ -811,7 +861,7 @@ function M.sweep(spec)
       local todo = {}
       for _, x in ipairs(row) do if not done[hexs(x)] then todo[#todo + 1] = x end end
       if #todo > 0 then
-        local results = M.evaluate(ctx, todo)
+        local results = M.evaluate(plan.ctx, todo)
         for t, x in ipairs(todo) do
           local F = results[t].f
           done[hexs(x)] = F
@@ -836,15 +886,20 @@ function M.sweep(spec)
     pcall(ck.write_manifest, ck, manifest)
     error(loop_err, 0)
   end
-  ck:close_files()
-  manifest.status, manifest.finished = "finished", os.date("!%Y-%m-%dT%H:%M:%SZ")
-  ck:write_manifest(manifest)
+  return evaluated
+end
+
+-- Phase 4: the map (F and the improvement over the baseline per point, the
+-- best point) and its plot: the thesis's Fig. 1.23, with the paths drawn on it.
+local function sweep_result(spec, plan, done, ones, evaluated, csv_path)
+  local axes, vars, dir = plan.axes, plan.vars, plan.dir
+  local ny = #vars == 2 and #axes[2] or 1
   local baseline = done[hexs(ones)]
   local grid, improvement, best = {}, {}, { f = math.huge }
   for j = 1, ny do
     grid[j], improvement[j] = {}, {}
     for i = 1, #axes[1] do
-      local x = point(i, j)
+      local x = grid_point(plan, i, j)
       local F = done[hexs(x)]
       grid[j][i] = F
       improvement[j][i] = 100 * (baseline - F) / math.abs(baseline)
@@ -853,7 +908,7 @@ function M.sweep(spec)
   end
   local result = { axes = axes, f = #vars == 2 and grid or grid[1], baseline = baseline,
                    improvement = #vars == 2 and improvement or improvement[1], best = best,
-                   files = { csv = csv_path }, variables = vars, simulations = evaluated * #scenarios }
+                   files = { csv = csv_path }, variables = vars, simulations = evaluated * #plan.scenarios }
   local plot = V().plot
   local title = spec.title or "Improvement over the baseline (%)"
   if #vars == 2 then
@@ -876,6 +931,23 @@ function M.sweep(spec)
                                  series = { { x = axes[1], y = improvement[1], style = "linespoints" } } }
   end
   return result
+end
+
+function M.sweep(spec)
+  local plan = check_sweep(spec)
+  local ck <close>, done = open_sweep(spec, plan)
+  local manifest = { vehsim = V().version, script = arg and arg[0] or "(interactive)", axes = plan.axes,
+                     status = "running", started = os.date("!%Y-%m-%dT%H:%M:%SZ"),
+                     resumed = ck.resumed and #ck.rows or nil }
+  ck:write_manifest(manifest)
+  ck:start()
+  local ones = {}
+  for k = 1, #plan.vars do ones[k] = 1 end
+  local evaluated = evaluate_grid(spec, plan, ck, done, manifest, ones)
+  ck:close_files()
+  manifest.status, manifest.finished = "finished", os.date("!%Y-%m-%dT%H:%M:%SZ")
+  ck:write_manifest(manifest)
+  return sweep_result(spec, plan, done, ones, evaluated, ck.table_path)
 end
 
 -- vs.multistart{ <an optimise study>, starts = { {x...}, ... } | count = n, seed = 1 }:
