@@ -132,9 +132,8 @@ end
 local function default_geometry(v, stations)
   local slug = (v.name or ""):lower():gsub("[^%w]", "")
   if slug ~= "" then
-    local vs = package.loaded["vehsim"]
-    local vsm = package.loaded.vehsim
-    local dir = vsm and vsm.data_dir or "."
+    local vs = package.loaded.vehsim -- vs.data_dir: init.lua's (nil when loaded on its own)
+    local dir = vs and vs.data_dir or "."
     local path = dir .. "/vehicles/" .. slug .. ".geo.lua"
     local f = io.open(path, "r")
     if f then f:close(); return M.load_geometry(path), path end

@@ -105,9 +105,14 @@ vs.legacy = require "vehsim.legacy"
 local ride = require "vehsim.comfort"
 vs.comfort, vs.spectrum = ride.comfort, ride.spectrum
 
+-- vs.plot is composed here, in one place: plot.lua's figures (xy, map,
+-- characteristic, route, ...) and those of its companion files, each of which
+-- returns its own functions
 vs.plot = require "vehsim.plot"
-require "vehsim.plot_run"  -- adds vs.plot.run (time histories)
-require "vehsim.plot_more"  -- adds vs.plot.operating_range, vs.plot.spectrum
+local function compose(part) for name, fn in pairs(part) do vs.plot[name] = fn end end
+compose(require "vehsim.plot_run")     -- run (time histories), channel_unit
+compose(require "vehsim.plot_more")    -- operating_range, spectrum, wrap
+compose(require "vehsim.plot_linear")  -- frf, modes, ride_spectrum
 vs.tyre = require "vehsim.tyre"  -- tyre contact rig tests; adds vs.plot.tyre_sweep, tyre_spokes
 vs.show = require("vehsim.show").show
 vs.is = require("vehsim.util").is         -- vs.is(x, "run"): the one type table (vehsim.util.types)
@@ -117,7 +122,6 @@ vs.animation = require "vehsim.animation"; vs.animate = vs.animation.animate  --
 vs.minimize = require "vehsim.minimize"  -- vs.minimize{ f =, x0 =, ... } (docs/reference.md)
 local linear = require "vehsim.linear"  -- linearised vehicle: modes, FRFs, spectral ride values
 vs.linearise, vs.modes, vs.frf, vs.ride_spectrum = linear.linearise, linear.modes, linear.frf, linear.ride_spectrum
-require "vehsim.plot_linear"  -- adds vs.plot.frf, vs.plot.modes, vs.plot.ride_spectrum
 local study = require "vehsim.study"
 vs.optimise, vs.optimize = study.optimise, study.optimise -- suspension studies over scenarios
 vs.sweep, vs.multistart = study.sweep, study.multistart   -- design-space maps, several starts

@@ -14,6 +14,9 @@
 -- study.lua's hooks: M.scenario (parse_scenarios), M.simulate_many (M.evaluate),
 -- M.run (one scenario's run, either kind) and M.skip (Best:compare, which simulates).
 local linear = require "vehsim.linear"
+local core = require "vehsim.core"
+local util = require "vehsim.util"
+local simulation = require "vehsim.simulation"
 
 local M = {}
 
@@ -83,13 +86,12 @@ function M.scenario(s, where, study, fail, names)
   local weight = s.weight or 1
   if type(weight) ~= "number" or weight ~= weight then fail("%s.weight must be a number", where) end
   local road, road_id, label = s.road, nil, nil
-  local vs = package.loaded.vehsim
-  if type(road) == "string" and #road > 1 then road = vs.route.named(road) end
-  local is_route = require("vehsim.util").is(road, "route")
+  if type(road) == "string" and #road > 1 then road = package.loaded.vehsim.route.named(road) end -- init.lua's
+  local is_route = util.is(road, "route")
   if is_route then
     road_id, label = "route", type(s.road) == "string" and s.road or "route"
   elseif type(road) == "string" then
-    local ok, gd = pcall(vs.core.linear.class_gd, road)
+    local ok, gd = pcall(core.linear.class_gd, road)
     if not ok then fail("%s.road = \"%s\": an ISO 8608 class is A..H", where, road) end
     road_id, label = { gd = gd, w = 2, n0 = 0.1 }, "class " .. road:upper()
   elseif type(road) == "table" and type(road.gd) == "number" then
@@ -133,7 +135,7 @@ function M.simulate_many(jobs)
     end
   end
   if #sim > 0 then
-    local r, e = package.loaded.vehsim.simulate_many(sim)
+    local r, e = simulation.simulate_many(sim)
     for k, i in ipairs(where) do runs[i], errors[i] = r[k], e[k] end
   end
   return runs, errors
@@ -142,7 +144,7 @@ end
 -- The run of vehicle v in a study's scenario s: simulated, or spectral.
 function M.run(v, s)
   if s.spectral then return spectral_run(v, s.route, s.options) end
-  return package.loaded.vehsim.simulate(v, s.route, s.options)
+  return simulation.simulate(v, s.route, s.options)
 end
 
 -- Scenarios that Best:compare cannot simulate (no Table 4.3 report for them).

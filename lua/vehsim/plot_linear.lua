@@ -1,4 +1,4 @@
--- vehsim.plot_linear — pictures of the linearised vehicle, through plot.xy (adds to vs.plot).
+-- vehsim.plot_linear — pictures of the linearised vehicle, through plot.xy (composed into vs.plot by init.lua).
 --
 -- plot.frf(results, file, opts) -> file
 --   Amplitude and phase (degrees) against frequency, one panel each; results is
@@ -17,11 +17,12 @@
 --   list of them, each legend with its r.m.s.; opts: titles, title, size, terminal / output.
 -- Every text goes to gnuplot through plot.xy's quoting (titles, labels).
 local plot = require "vehsim.plot"
-require "vehsim.plot_more"
+local wrap = require("vehsim.plot_more").wrap -- errors at the caller's line, named after the function
+local channel_unit = require("vehsim.plot_run").channel_unit
 local animation = require "vehsim.animation"
 local linear = require "vehsim.linear"
 
-local wrap = plot.wrap -- errors at the caller's line, named after the function (plot_more.lua)
+local M = {} -- composed into vs.plot by init.lua
 
 local function list_of(results, field, what)
   if type(results) ~= "table" then error(what .. " must be a result or a list of results", 0) end
@@ -60,7 +61,7 @@ local function frf(results, file, opts)
     amp[i] = { x = r.frequency, y = y, title = t }
     ph[i] = { x = r.frequency, y = r.phase }
   end
-  local unit = plot.channel_unit(rs[1].output)
+  local unit = channel_unit(rs[1].output)
   local commands = { "set logscale x" }
   local gain = unit ~= "" and string.format("(%s)/m", unit) or "1/m"
   return plot.xy {
@@ -74,7 +75,7 @@ local function frf(results, file, opts)
   }
 end
 
-plot.frf = wrap("vs.plot.frf", frf)
+M.frf = wrap("vs.plot.frf", frf)
 
 -- ---- plot.modes -------------------------------------------------------------------------------
 
@@ -151,7 +152,7 @@ local function modes(x, file, opts)
   return file_out, ms
 end
 
-plot.modes = wrap("vs.plot.modes", modes)
+M.modes = wrap("vs.plot.modes", modes)
 
 -- ---- plot.ride_spectrum ----------------------------------------------------------------------------
 
@@ -164,7 +165,7 @@ local function ride_spectrum(results, file, opts)
     local t = title_of(r, i, opts, sv)
     series[i] = { x = r.frequency, y = r.psd, title = string.format("%s (%s r.m.s. %.3g)", t, r.weighting, r.rms) }
   end
-  local unit = plot.channel_unit(rs[1].output)
+  local unit = channel_unit(rs[1].output)
   return plot.xy {
     file = file, size = opts.size, terminal = opts.terminal, output = opts.output,
     title = opts.title or string.format("Response PSD at %g km/h over %s", rs[1].speed, rs[1].road),
@@ -173,6 +174,6 @@ local function ride_spectrum(results, file, opts)
   }
 end
 
-plot.ride_spectrum = wrap("vs.plot.ride_spectrum", ride_spectrum)
+M.ride_spectrum = wrap("vs.plot.ride_spectrum", ride_spectrum)
 
-return plot
+return M

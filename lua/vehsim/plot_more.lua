@@ -1,4 +1,4 @@
--- vehsim.plot_more — more run plots, through plot.xy (adds to vs.plot).
+-- vehsim.plot_more — more run plots, through plot.xy (composed into vs.plot by init.lua).
 --
 -- plot.operating_range(run, axle, component, file, opts) -> file, used
 --   The characteristic of axle `axle`'s component (from run:vehicle(), the vehicle as
@@ -26,7 +26,10 @@
 --   Errors when vs.spectrum is not available.
 local plot = require "vehsim.plot"
 local util = require "vehsim.util"
-require "vehsim.plot_run"
+local spectra = require("vehsim.comfort").spectrum -- vs.spectrum
+local channel_unit = require("vehsim.plot_run").channel_unit
+
+local M = {} -- composed into vs.plot by init.lua
 
 local COMPONENTS = {
   spring = { what = "spring", channel = "axle%d.deflection", kind = "deflection", unit = "m" },
@@ -39,13 +42,7 @@ local COMPONENTS = {
 
 -- The samples of `name` within [t0, t1].
 local function window(run, name, t0, t1)
-  local t, y = run:channel "time", run:channel(name)
-  if not t0 and not t1 then return y, t end
-  local ys, ts = {}, {}
-  for k = 1, #t do
-    if (not t0 or t[k] >= t0) and (not t1 or t[k] <= t1) then ys[#ys + 1], ts[#ts + 1] = y[k], t[k] end
-  end
-  return ys, ts
+  return util.window(run:channel "time", run:channel(name), t0, t1)
 end
 
 local function component_of(run, axle, component)
@@ -169,22 +166,16 @@ local function wrap(name, fn)
   end
 end
 
-plot.operating_range = wrap("vs.plot.operating_range", operating_range)
-plot.wrap = wrap -- for the other plot modules (plot_linear.lua)
+M.operating_range = wrap("vs.plot.operating_range", operating_range)
+M.wrap = wrap -- for the other plot modules (plot_linear.lua)
 
 -- ---- spectra ------------------------------------------------------------------------------
 
 local function spectrum(run, channels, file, opts)
   if not util.is(run, "run") then util.fail("run must be a simulation run") end
   opts = opts or {}
-  local vs = package.loaded["vehsim"]
-  local vsm = package.loaded.vehsim
-  local sp = vsm and vsm.spectrum
   local kind = opts.kind or "amplitude"
   if kind ~= "amplitude" and kind ~= "psd" then util.fail("opts.kind must be \"amplitude\" or \"psd\"") end
-  if not (sp and sp[kind]) then
-    util.fail("needs vs.spectrum.%s (the ride-comfort module), which is not available", kind)
-  end
   if type(channels) == "string" then channels = { channels } end
   if type(channels) ~= "table" or #channels == 0 then util.fail("channel must be a name or a list of names") end
   local logx = opts.logx or opts.log
@@ -195,7 +186,7 @@ local function spectrum(run, channels, file, opts)
     local y, t = window(run, name, opts.t0, opts.t1)
     if #y < 4 then util.fail("%s: too few samples in the window", name) end
     dt = t[2] - t[1]
-    local res = sp[kind](y, dt, opts.spectrum)
+    local res = spectra[kind](y, dt, opts.spectrum)
     results[i] = res
     local fmax = opts.fmax or math.min(50, 0.5 / dt)
     local fx, fy = {}, {}
@@ -205,7 +196,7 @@ local function spectrum(run, channels, file, opts)
     end
     if #fx == 0 then util.fail("%s: nothing to plot (all values <= 0 on a log axis?)", name) end
     series[i] = { x = fx, y = fy, title = #channels > 1 and name or nil }
-    local u = plot.channel_unit(name)
+    local u = channel_unit(name)
     if unit == nil then unit = u elseif unit ~= u then unit = "mixed units" end
   end
   local ylabel
@@ -227,6 +218,6 @@ local function spectrum(run, channels, file, opts)
   return plot.xy(spec), #results == 1 and results[1] or results
 end
 
-plot.spectrum = wrap("vs.plot.spectrum", spectrum)
+M.spectrum = wrap("vs.plot.spectrum", spectrum)
 
-return plot
+return M

@@ -10,6 +10,8 @@ local plot = require "vehsim.plot"
 local util = require "vehsim.util"
 local fail = util.fail
 
+local M = {} -- composed into vs.plot by init.lua
+
 -- Units from the channel name's last part.
 local UNITS = {
   z = "m", vz = "m/s", az = "m/s^2", angle = "rad", acc = "rad/s^2",
@@ -44,16 +46,11 @@ end
 
 -- The samples of channel `name` of `run` within [from, to].
 local function window(run, name, from, to)
-  local t, y = run:channel "time", run:channel(name)
-  if not from and not to then return t, y end
-  local ts, ys = {}, {}
-  for k = 1, #t do
-    if (not from or t[k] >= from) and (not to or t[k] <= to) then ts[#ts + 1], ys[#ys + 1] = t[k], y[k] end
-  end
+  local ys, ts = util.window(run:channel "time", run:channel(name), from, to)
   return ts, ys
 end
 
-function plot.run(runs, channels, file, opts)
+function M.run(runs, channels, file, opts)
   opts = opts or {}
   local list = runs_of(runs, opts.titles)
   if type(channels) == "string" then channels = { channels } end
@@ -85,5 +82,5 @@ function plot.run(runs, channels, file, opts)
   return plot.xy(spec)
 end
 
-plot.channel_unit = unit
-return plot
+M.channel_unit = unit
+return M

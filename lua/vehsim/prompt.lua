@@ -109,13 +109,11 @@ local function method_tables()
     local mt = registry[name]
     return type(mt) == "table" and (rawget(mt, "methods") or rawget(mt, "__index")) or nil
   end
-  local vs = package.loaded.vehsim
-  local ok, study = pcall(require, "vehsim.study")
+  local report, study = require "vehsim.report", require "vehsim.study"
   return {
     run = from_registry "vehsim.run", v = from_registry "vehsim.vehicle",
     rt = from_registry "vehsim.route", ch = from_registry "vehsim.characteristic",
-    rep = vs and vs.report and vs.report.Report, cmp = vs and vs.report and vs.report.Compare,
-    best = ok and study.Best or nil,
+    rep = report.Report, cmp = report.Compare, best = study.Best,
   }
 end
 

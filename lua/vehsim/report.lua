@@ -30,10 +30,9 @@
 local core = require "vehsim.core"
 local files = require "vehsim.files"
 local interrupt = require "vehsim.interrupt"
-local plot = require "vehsim.plot"
 local util = require "vehsim.util"
 local fail = util.fail
-require "vehsim.plot_run" -- plot.channel_unit
+local channel_unit = require("vehsim.plot_run").channel_unit
 
 local M = {}
 
@@ -158,7 +157,7 @@ local function make(run, opts, level)
   for i, name in ipairs(names) do
     local ok, s = pcall(run.stats, run, name, opts.t0, opts.t1)
     if not ok then util.reraise(s, "report: %s", util.message(s)) end
-    rows[i] = { name = name, label = quantity(name), unit = plot.channel_unit(name),
+    rows[i] = { name = name, label = quantity(name), unit = channel_unit(name),
                 rms = s.rms, min = s.min, max = s.max, mean = s.mean, n = s.n }
     index[name] = rows[i]
   end

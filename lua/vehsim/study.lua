@@ -31,7 +31,7 @@
 -- start outside the bounds, unknown fields.
 --
 -- Each gradient's n + 1 points times the scenarios are simulated at once on
--- all workers (V().simulate_many); objectives and constraints are Lua
+-- all workers (vs.simulate_many); objectives and constraints are Lua
 -- functions of the finished runs. Every evaluation is appended to
 -- history.csv as it is made; that file is also the checkpoint: with resume =
 -- true the optimiser runs again from the start and every point it has
@@ -54,9 +54,12 @@ local simulation = require "vehsim.simulation"
 local spectral = require "vehsim.linear_study" -- spectral scenarios (no simulation)
 local util = require "vehsim.util"
 
--- the `vs` namespace, looked up when a study runs (it is being built while
--- this module loads)
-local function V() return package.loaded.vehsim end
+local plot = require "vehsim.plot"
+local report = require "vehsim.report"
+
+-- vs.route.named lives in the `vs` namespace (init.lua), which is being built
+-- while this module loads: looked up when a study runs
+local function route_named(name) return package.loaded.vehsim.route.named(name) end
 
 local M = {}
 
@@ -143,7 +146,7 @@ local function parse_scenarios(spec, study)
     check_fields(s, set { "route", "speed", "weight", "name", "options" }, where)
     local route = s.route
     local route_name = type(route) == "string" and route or nil
-    if route_name then route = V().route.named(route_name) end
+    if route_name then route = route_named(route_name) end
     if not util.is(route, "route") then fail("%s.route must be a route or a route name", where) end
     if type(s.speed) ~= "number" or s.speed <= 0 then fail("%s.speed must be a speed in km/h > 0", where) end
     local weight = s.weight or 1
@@ -412,7 +415,7 @@ local function check_study(study)
   end
   local constraints = constraint.parse(study.constraints, scenarios, fail)
   if type(study.output) ~= "string" or study.output == "" then fail("output must be a directory path") end
-  if study.workers then V().workers(study.workers) end
+  if study.workers then simulation.workers(study.workers) end
   local progress = study.progress
   if progress == nil then progress = core.is_terminal(2) end
 
@@ -469,9 +472,9 @@ local function start_manifest(plan, ck)
   end
   local started = os.time()
   return {
-    vehsim = V().version, script = arg and arg[0] or "(interactive)", arguments = arg and { table.unpack(arg) } or {},
+    vehsim = core.version, script = arg and arg[0] or "(interactive)", arguments = arg and { table.unpack(arg) } or {},
     vehicle = { name = plan.vehicle.name, hash = identity.vehicle_hash(plan.vehicle) }, variables = var_desc,
-    scenarios = scen_desc, method = plan.method, options = plan.opts, workers = V().workers(), status = "running",
+    scenarios = scen_desc, method = plan.method, options = plan.opts, workers = simulation.workers(), status = "running",
     started = os.date("!%Y-%m-%dT%H:%M:%SZ", started), resumed = ck.resumed and #ck.rows or nil,
     probe = ck.probe_seconds and { x = ck.rows[1].x, seconds = ck.probe_seconds } or nil,
   }
@@ -483,7 +486,7 @@ end
 -- go in `count` (simulations, evaluations, cached_hits).
 local function build_problem(plan, ck, cache, count)
   local vars, scenarios = plan.vars, plan.scenarios
-  local t0 = V().wall_clock()
+  local t0 = core.wall_clock()
 
   local function batch(points)
     local out, todo, fresh = {}, {}, {}
@@ -524,7 +527,7 @@ local function build_problem(plan, ck, cache, count)
   -- rate (an iterative method has no honest ETA: max_steps bounds each phase)
   local function report(info)
     if not plan.progress then return end
-    local elapsed = V().wall_clock() - t0
+    local elapsed = core.wall_clock() - t0
     local whole = math.floor(elapsed)
     local answer = not info.best_x and ""
       or info.best_feasible and string.format("  best feasible F = %.6g at %s", info.best_f, show_x(info.best_x))
@@ -656,12 +659,12 @@ function M.write_plots(best, baseline_vehicle)
   local dir, n = best.output, #best.variables
   local ev, xs, fs = parse_rows(best.history, n)
   local ok, err = interrupt.pcall(function()
-    V().plot.xy { file = dir .. "/convergence.png", title = "The study's objective per simulation (thesis Fig. 4.3)",
+    plot.xy { file = dir .. "/convergence.png", title = "The study's objective per simulation (thesis Fig. 4.3)",
                  xlabel = "evaluation (finite-difference points included)", ylabel = "study objective F",
                  series = { { x = ev, y = fs, title = "F", style = "linespoints" } } }
     local series = {}
     for k, var in ipairs(best.variables) do series[k] = { x = ev, y = xs[k], title = var.name, style = "lines" } end
-    V().plot.xy { file = dir .. "/variables.png", title = "Design variables per simulation",
+    plot.xy { file = dir .. "/variables.png", title = "Design variables per simulation",
                  xlabel = "evaluation", ylabel = "X (multiplies the baseline)", series = series }
     -- characteristics of the components the variables touch: baseline vs optimum
     local seen = {}
@@ -676,7 +679,7 @@ function M.write_plots(best, baseline_vehicle)
           end
           local a, b = ch(baseline_vehicle), ch(best.vehicle)
           if a and b then
-            V().plot.characteristic({ { a, title = "baseline" }, { b, title = "optimum" } },
+            plot.characteristic({ { a, title = "baseline" }, { b, title = "optimum" } },
                                    string.format("%s/axle%s_%s.png", dir, axle, part),
                                    { title = string.format("axle %s %s: baseline and optimum", axle, part),
                                      xlabel = part == "damper" and "deflection rate (m/s)" or "deflection (m)" })
@@ -726,7 +729,7 @@ function M.Best:compare(baseline_vehicle)
     runs_b[k] = spectral.run(self.vehicle, s)
     runs_a[s.name], runs_b[s.name] = runs_a[k], runs_b[k]
     -- a spectral scenario has no Table 4.3 report: false, and no files
-    out[k] = not spectral.skip(s) and V().report.compare(runs_a[k], runs_b[k], { titles = { "baseline", "optimum" } })
+    out[k] = not spectral.skip(s) and report.compare(runs_a[k], runs_b[k], { titles = { "baseline", "optimum" } })
   end
   local text, csv = study_rows(self, runs_a, runs_b)
   for k, c in ipairs(out) do
@@ -812,7 +815,7 @@ local function check_sweep(spec)
   elseif type(spec.objective) == "function" then objective = spec.objective
   else fail("sweep: objective must be a function of the runs (or give criteria)") end
   if type(spec.output) ~= "string" then fail("sweep: output must be a directory path") end
-  if spec.workers then V().workers(spec.workers) end
+  if spec.workers then simulation.workers(spec.workers) end
   return { vehicle = v, vars = vars, axes = axes, scenarios = scenarios, dir = spec.output,
            ctx = { vehicle = v, vars = vars, scenarios = scenarios, objective = objective, label = "sweep" } }
 end
@@ -854,7 +857,7 @@ local function evaluate_grid(spec, plan, ck, done, manifest, ones)
     for i = 1, #axes[1] do row[i] = grid_point(plan, i, j) end
     rows[#rows + 1] = row
   end
-  local t0 = V().wall_clock()
+  local t0 = core.wall_clock()
   local evaluated = 0
   local ok_loop, loop_err = pcall(function()
     for r, row in ipairs(rows) do
@@ -873,7 +876,7 @@ local function evaluate_grid(spec, plan, ck, done, manifest, ones)
         evaluated = evaluated + #todo
       end
       if spec.progress ~= false and core.is_terminal(2) then
-        local el = V().wall_clock() - t0
+        local el = core.wall_clock() - t0
         io.stderr:write(string.format("[sweep] row %d of %d, %d points simulated, %.0f s, ETA %.0f s\n", r - 1, ny,
                                       evaluated, el, r > 1 and el / (r - 1) * (ny - r + 1) or 0))
       end
@@ -909,7 +912,6 @@ local function sweep_result(spec, plan, done, ones, evaluated, csv_path)
   local result = { axes = axes, f = #vars == 2 and grid or grid[1], baseline = baseline,
                    improvement = #vars == 2 and improvement or improvement[1], best = best,
                    files = { csv = csv_path }, variables = vars, simulations = evaluated * #plan.scenarios }
-  local plot = V().plot
   local title = spec.title or "Improvement over the baseline (%)"
   if #vars == 2 then
     local paths = {}
@@ -936,7 +938,7 @@ end
 function M.sweep(spec)
   local plan = check_sweep(spec)
   local ck <close>, done = open_sweep(spec, plan)
-  local manifest = { vehsim = V().version, script = arg and arg[0] or "(interactive)", axes = plan.axes,
+  local manifest = { vehsim = core.version, script = arg and arg[0] or "(interactive)", axes = plan.axes,
                      status = "running", started = os.date("!%Y-%m-%dT%H:%M:%SZ"),
                      resumed = ck.resumed and #ck.rows or nil }
   ck:write_manifest(manifest)

@@ -22,6 +22,8 @@
 -- util.is(x, kind)             whether x is a vehsim object of that kind (the
 --                              type table util.types: "run", "route", ...)
 -- util.type_name(x)            "vehsim.run" for vehsim's objects, else type(x)
+-- util.window(t, y, t0, t1)    the samples y[k] (and times t[k]) with t0 <= t[k] <= t1,
+--                              either bound nil for none (y and t themselves when both are)
 --
 -- An error value (src/lua/vs_lua.c builds them, for the C bindings and for
 -- this file alike) is a table { class, message, file, line, field } whose
@@ -101,6 +103,15 @@ function M.kinds()
   for k in pairs(M.types) do names[#names + 1] = k end
   table.sort(names)
   return table.concat(names, ", ")
+end
+
+function M.window(t, y, t0, t1)
+  if not t0 and not t1 then return y, t end
+  local ys, ts = {}, {}
+  for k = 1, #t do
+    if (not t0 or t[k] >= t0) and (not t1 or t[k] <= t1) then ys[#ys + 1], ts[#ts + 1] = y[k], t[k] end
+  end
+  return ys, ts
 end
 
 return M
