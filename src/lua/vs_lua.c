@@ -261,9 +261,14 @@ int vs_lua_error_as(lua_State *L, const char *cls, const char *field, const char
 /* core.raise(class, message [, field]): the Lua layer's util.fail. */
 static int l_raise(lua_State *L)
 {
-    int k = luaL_checkoption(L, 1, NULL, error_classes);
-    const char *msg = luaL_checkstring(L, 2);
-    const char *field = luaL_optstring(L, 3, NULL);
+    const char *cls = vs_lua_check_string(L, 1);
+    int k = 0;
+    while (error_classes[k] && strcmp(error_classes[k], cls) != 0)
+        k++;
+    if (!error_classes[k])
+        return vs_lua_argerror(L, 1, lua_pushfstring(L, "invalid option '%s'", cls));
+    const char *msg = vs_lua_check_string(L, 2);
+    const char *field = lua_isnoneornil(L, 3) ? NULL : vs_lua_check_string(L, 3);
     vs_lua_push_error(L, error_classes[k], msg, field);
     return lua_error(L);
 }
@@ -385,10 +390,7 @@ const char *vs_lua_check_lstring(lua_State *L, int arg, size_t *len)
 
 const char *vs_lua_check_string(lua_State *L, int arg)
 {
-    const char *s = lua_tostring(L, arg);
-    if (!s)
-        type_error(L, arg, "string");
-    return s;
+    return vs_lua_check_lstring(L, arg, NULL);
 }
 
 void vs_lua_push_key(lua_State *L, const char *key, size_t len)
