@@ -86,6 +86,18 @@ T.ok(interrupt.is("script.lua:3: interrupted"), "a plain string ending ': interr
 T.ok(not interrupt.is(select(2, pcall(vs.simulate, 1))), "an input error is not")
 T.ok(not interrupt.is("the road was interrupted by a ditch"), "nor is a string that merely says so")
 
+-- a study stopped by an interruption says so as class "interrupted" (its
+-- evaluations kept), whatever raised it inside the objective
+e = caught(function()
+  vs.optimise { vehicle = T.test_vehicle(), progress = false, output = dir .. "/stopped",
+                scenarios = { { route = flat, speed = 20, name = "flat", options = { t_end = 0.2 } } },
+                variables = { { links = { "axle*.damper.c1" }, min = 0.5, max = 2 } },
+                objective = function() vs.core.raise("interrupted", "interrupted") end }
+end)
+T.eq(e.class, "interrupted", "optimise stopped: class")
+T.ok(e.message:find("^optimise: interrupted after %d+ evaluations"), "optimise stopped: message " .. tostring(e))
+T.ok(interrupt.is(e), "optimise stopped: an interruption to interrupt.pcall")
+
 -- ---- the type table --------------------------------------------------------------------
 T.ok(vs.is(flat, "route") and not vs.is(flat, "run") and not vs.is({}, "route"), "vs.is: routes")
 T.ok(vs.is(v, "vehicle") and vs.is(vs.characteristic.linear(1e5, 0.2), "characteristic"), "vs.is: vehicles, characteristics")
