@@ -7,7 +7,10 @@
 --   opts: title, from, to (s), size, titles, and plot.xy's options.
 -- Axis labels carry the channel's units (m, m/s, m/s², rad..., N).
 local plot = require "vehsim.plot"
-local fail = require("vehsim.util").fail
+local util = require "vehsim.util"
+local fail = util.fail
+
+local M = {} -- composed into vs.plot by init.lua
 
 -- Units from the channel name's last part.
 local UNITS = {
@@ -30,7 +33,7 @@ local function label(name)
 end
 
 local function runs_of(arg, titles)
-  local function is_run(x) local mt = getmetatable(x); return mt and mt.__name == "vehsim.run" end
+  local function is_run(x) return util.is(x, "run") end
   if is_run(arg) then return { { run = arg, title = titles and titles[1] } } end
   local list = {}
   for i, item in ipairs(type(arg) == "table" and arg or {}) do
@@ -44,16 +47,11 @@ end
 
 -- The samples of channel `name` of `run` within [from, to].
 local function window(run, name, from, to)
-  local t, y = run:channel "time", run:channel(name)
-  if not from and not to then return t, y end
-  local ts, ys = {}, {}
-  for k = 1, #t do
-    if (not from or t[k] >= from) and (not to or t[k] <= to) then ts[#ts + 1], ys[#ys + 1] = t[k], y[k] end
-  end
+  local ys, ts = util.window(run:channel "time", run:channel(name), from, to)
   return ts, ys
 end
 
-function plot.run(runs, channels, file, opts)
+function M.run(runs, channels, file, opts)
   opts = opts or {}
   local list = runs_of(runs, opts.titles)
   if type(channels) == "string" then channels = { channels } end
@@ -85,5 +83,5 @@ function plot.run(runs, channels, file, opts)
   return plot.xy(spec)
 end
 
-plot.channel_unit = unit
-return plot
+M.channel_unit = unit
+return M

@@ -1,26 +1,17 @@
--- vehsim.simulation — vs.simulate, vs.equilibrium, and the Lua methods of runs.
+-- vehsim.simulation — vs.simulate, vs.equilibrium (the methods of runs are in run.lua).
 --
 -- local run = vs.simulate(vehicle, route, { speed = 30 (km/h), dt = 0.001,
 --     output_dt = 0.01, t_end = until the last axle has crossed the route (25 s without one),
 --     tyre = "point", equilibrium = "equal_springs_reset_bumpstops",
 --     initial = { q = {...}, qd = {...} } })
--- run:channel "cg.az", run:rms "cg.az", run:min(name, t0, t1), run:max, run:mean
--- run:criterion(n)          the thesis's criterion n (1-172, docs/legacy-numbers.md)
--- run:csv(path [, names])   channels as CSV (all by default, units in the header), written atomically
--- run:rcd(path)             the thesis's ride-comfort file: time, CG acc, pitch acc, MP1, MP2
--- run:summary(), run:equilibrium()
 -- vs.equilibrium(vehicle [, option [, route]]) -> report (prints as a table)
 -- vs.simulate_many{ {vehicle, route, opts}, ... } -> runs, errors (in parallel)
 -- vs.workers([n])
 local core = require "vehsim.core"
-local files = require "vehsim.files"
-local legacy = require "vehsim.legacy"
-local plot_run = require "vehsim.plot_run" -- channel units
 local util = require "vehsim.util"
 local fail = util.fail
 
 local M = {}
-local methods = core.run.methods
 
 -- ---- equilibrium reports ----------------------------------------------------
 
@@ -61,6 +52,7 @@ function Report.__tostring(r)
 end
 
 local function as_report(t) return setmetatable(t, Report) end
+M.equilibrium_report = as_report -- for run:equilibrium (run.lua)
 
 -- ---- the static point against the characteristics' data -----------------------
 -- A characteristic is six points; beyond x1..x6 it goes on with its end slope,
@@ -115,17 +107,13 @@ end
 
 local defaults = core.run.defaults
 
-local function is(x, name)
-  local mt = getmetatable(x)
-  return type(mt) == "table" and mt.__name == name
-end
 
 -- The time for the LAST axle to cross the route at opts.speed (km/h), or nil
 -- (no route, or arguments the binding will refuse). At t = 0 the front wheel
 -- is at x = 0 and axle i is v:wheel_positions()[i] behind it, so the last
 -- axle reaches route:finish() after (finish + wheelbase) / speed.
 local function crossing_time(vehicle, route, opts)
-  if not (is(vehicle, "vehsim.vehicle") and is(route, "vehsim.route")) then return nil end
+  if not (util.is(vehicle, "vehicle") and util.is(route, "route")) then return nil end
   if opts ~= nil and type(opts) ~= "table" then return nil end
   local speed = opts and opts.speed or defaults.speed
   if type(speed) ~= "number" or not (speed > 0) then return nil end
@@ -207,102 +195,6 @@ end
 function M.workers(n)
   if n == nil then return core.run.workers() end
   return core.run.set_workers(n)
-end
-
-local raw_equilibrium = methods.equilibrium
-function methods:equilibrium() return as_report(raw_equilibrium(self)) end
-
--- ---- statistics ---------------------------------------------------------------
-
-for _, stat in ipairs { "rms", "min", "max", "mean" } do
-  methods[stat] = function(self, name, t0, t1) return self:stats(name, t0, t1)[stat] end
-end
-
--- Names of the run's measuring points, in the vehicle's order.
-function methods:points()
-  local names, seen = {}, {}
-  for _, ch in ipairs(self:channels()) do
-    local p = ch:match "^(.-)%.az$"
-    if p and p ~= "cg" and not p:match "^wheel%d$" and not seen[p] then
-      seen[p] = true
-      names[#names + 1] = p
-    end
-  end
-  return names
-end
-
-function methods:axles()
-  local n = 0
-  for _, ch in ipairs(self:channels()) do
-    if ch:match "^axle%d+%.deflection$" then n = n + 1 end
-  end
-  return n
-end
-
-function methods:criterion(n, t0, t1)
-  local c = legacy.criterion(n, self:axles(), self:points())
-  if c.stat == "vdv4h" then
-    if not self.vdv4h then
-      fail("criterion %d (VDV 4 h) needs the ride-comfort module, not available yet", n)
-    end
-    return self:vdv4h(c.target, t0, t1)
-  end
-  return self:stats(c.channel, t0, t1)[c.stat]
-end
-
--- ---- files ---------------------------------------------------------------------
-
-local function write_columns(path, run, names, sep, header)
-  local columns = {}
-  for i, name in ipairs(names) do columns[i] = run:channel(name) end
-  files.write(path, function(f)
-    if header then f:write(header(names), "\n") end
-    local n, fmt = run:count(), {}
-    for i = 1, #names do fmt[i] = "%.10g" end
-    local line_fmt = table.concat(fmt, sep) .. "\n"
-    local values = {}
-    for k = 1, n do
-      for i = 1, #columns do values[i] = columns[i][k] end
-      f:write(line_fmt:format(table.unpack(values)))
-    end
-  end)
-  return path
-end
-
-local function check_path(fn, path)
-  if type(path) ~= "string" or path == "" then fail("%s: expected a file name, got %s", fn, type(path)) end
-end
-
--- One header row "time [s],cg.az [m/s^2],...": the unit in brackets after the
--- name keeps the file one header and numbers (pandas, gnuplot's columnhead,
--- spreadsheets and vs.route.load read it as it is; a second header row would
--- turn every column into text).
-local function csv_header(names)
-  local head = {}
-  for i, name in ipairs(names) do
-    local unit = plot_run.channel_unit(name)
-    head[i] = unit ~= "" and string.format("%s [%s]", name, unit) or name
-  end
-  return table.concat(head, ",")
-end
-
-function methods:csv(path, names)
-  check_path("run:csv", path)
-  if names ~= nil and type(names) ~= "table" then fail("run:csv: names must be a list of channel names") end
-  local list = { table.unpack(names or self:channels()) } -- the caller's table stays as it was
-  if list[1] ~= "time" then table.insert(list, 1, "time") end
-  names = list
-  return write_columns(path, self, names, ",", csv_header)
-end
-
--- Vehsim2d's .rcd file: time, CG vertical acc, CG pitch acc, MP1 acc, MP2 acc,
--- whitespace-separated (thesis §3.13).
-function methods:rcd(path)
-  check_path("run:rcd", path)
-  local points = self:points()
-  if #points < 2 then fail("rcd: the vehicle needs two measuring points (MP1, MP2)") end
-  local names = { "time", "cg.az", "pitch.acc", points[1] .. ".az", points[2] .. ".az" }
-  return write_columns(path, self, names, " ", nil)
 end
 
 return M

@@ -8,7 +8,7 @@
 /* core.is_terminal(fd): progress goes to stderr only when someone watches. */
 static int is_terminal(lua_State *L)
 {
-    lua_pushboolean(L, isatty((int)luaL_optinteger(L, 1, 2)));
+    lua_pushboolean(L, isatty((int)vs_lua_opt_integer(L, 1, 2)));
     return 1;
 }
 
@@ -36,6 +36,7 @@ int luaopen_vehsim_core(lua_State *L)
     vs_lua_push_where(L);
     lua_setfield(L, -2, "where");
     vs_lua_push_key_functions(L);
+    vs_lua_push_error_functions(L);
     /* one table per object type, each from its binding file */
     static const struct {
         const char *name;

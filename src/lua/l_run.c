@@ -297,8 +297,8 @@ static int l_workers(lua_State *L)
 /* core.run.simulate_many{ {vehicle, route, opts}, ... } -> runs, errors:
  * the simulations run in parallel on the worker pool (vs_simulate_many,
  * batch.h; no Lua while they run); runs[i] is a run, or false with
- * errors[i] the message. Options are all checked before any simulation
- * starts. */
+ * errors[i] its error value (class and message, no position: tostring gives
+ * the message). Options are all checked before any simulation starts. */
 static int l_simulate_many(lua_State *L)
 {
     vs_lua_check_table(L, 1);
@@ -331,7 +331,7 @@ static int l_simulate_many(lua_State *L)
     vs_simulate_many(jobs, n, pool, results, &err); /* per-job errors: below */
     if (vs_lua_unwatch_signals()) {
         vs_sim_results_free(results, n);
-        return vs_lua_error(L, "simulate_many: %d simulations stopped: interrupted", n);
+        return vs_lua_error_as(L, "interrupted", NULL, "simulate_many: %d simulations stopped: interrupted", n);
     }
     lua_createtable(L, n, 0);
     lua_createtable(L, n, 0);
@@ -350,7 +350,7 @@ static int l_simulate_many(lua_State *L)
             vs_run_free(res->run);
             res->run = NULL;
             lua_pushboolean(L, 0);
-            lua_pushstring(L, res->err.message);
+            vs_lua_push_failure(L, &res->err); /* an error value of the job's class */
             lua_rawseti(L, -3, i + 1);
         }
         lua_rawseti(L, -3, i + 1);
