@@ -432,8 +432,17 @@ static vs_status read_row(const layout *lo, const selection *sel, const field *f
     for (int k = 0; k < sel->nz; k++)
         if (!parse_number(f[sel->z[k]], &z[k]))
             return bad_value(lo, line_no, sel->z[k], f[sel->z[k]], line, eol);
-    double y = sel->nz == 2 ? 0.5 * (z[0] * sel->zs[0] + z[1] * sel->zs[1]) : z[0] * sel->zs[0];
-    if (!rows_push(out, x * sel->xs, y, line_no))
+    /* halves first: the mean of two finite heights stays finite */
+    double y = sel->nz == 2 ? 0.5 * z[0] * sel->zs[0] + 0.5 * z[1] * sel->zs[1] : z[0] * sel->zs[0];
+    x *= sel->xs;
+    if (!isfinite(x) || !isfinite(y)) { /* a finite number times a unit (1e308 km) */
+        char text[48];
+        line_shown(text, sizeof text, line, eol);
+        return vs_error_set(lo->err, VS_ERR_FORMAT, "%s:%zu: \"%s\" in metres is beyond the "
+                            "largest number (%s overflows)", lo->file, line_no, text,
+                            isfinite(x) ? "the height" : "the distance");
+    }
+    if (!rows_push(out, x, y, line_no))
         return vs_error_set(lo->err, VS_ERR_MEMORY, "%s:%zu: out of memory", lo->file, line_no);
     return VS_OK;
 }

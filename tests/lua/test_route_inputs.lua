@@ -116,6 +116,11 @@ local cases = {
   { function() vs.route.level{ length = 10, lenght = 5 } end,
     "level: unknown option 'lenght' (options: length, dx)", "generator unknown option" },
   { function() vs.route.crg(three, { scale = 1 }) end, "crg: unknown option 'scale' (options: v, absolute)", "crg" },
+  -- a finite number times its unit can overflow (found by fuzz_road_text: "4 1e308" in km)
+  { function() vs.route.load(write("huge.txt", "0 0\n4 1e308\n8 0\n"), { unit = "km" }) end,
+    'huge.txt:2: "4 1e308" in metres is beyond the largest number (the height overflows)', "height overflowing its unit" },
+  { function() vs.route.load(write("far.txt", "0 0\n1e306 0\n"), { x_unit = "km" }) end,
+    "(the distance overflows)", "distance overflowing its unit" },
 }
 for _, c in ipairs(cases) do T.raises(c[1], c[2], c[3]) end
 
