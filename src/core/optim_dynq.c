@@ -1,7 +1,7 @@
 /* optim_dynq.c — Dynamic-Q (Snyman & Hay 2002) per docs/theory/optimisers.md.
  *
  * At the iterate xⁱ (evaluated with gradients: one batch of n + 1 points
- * through the shared layer, optim_fd.c) every function c ∈ {f, g_j, h_j} is
+ * through the shared layer, optim_eval.c) every function c ∈ {f, g_j, h_j} is
  * replaced by its spherical quadratic approximation
  *     c̃(x) = c(xⁱ) + ∇c(xⁱ)ᵀd + ½·a_c·‖d‖²,   d = x − xⁱ,
  * the subproblem  min f̃ s.t. g̃_j ≤ 0, h̃_j = 0, |d_k| ≤ ρ_k, bounds
@@ -83,7 +83,7 @@
  *     unknown multipliers and on units).
  *     The ANSWER is the best point seen, not the last iterate: the
  *     evaluation layer's best feasible point (within options.feasibility,
- *     optim_fd.c), or
+ *     optim_eval.c), or
  *     when none was feasible the least infeasible one.
  *     The subproblem calls vs_optim_lfopc directly (it is valid by
  *     construction), not through the method dispatcher.
@@ -202,7 +202,13 @@ typedef struct dynq {
     double *lo, *hi;             /* n: the box in x                           */
     double *ylo, *yhi, *y0;      /* n: the box in y                           */
     double *d;                   /* n scratch                                 */
-    int step;
+    double *xt;                  /* n: the trial point                        */
+    int step;                    /* iterations so far                         */
+    int stalled;                 /* iterations without a better best point    */
+    int f_small;                 /* accepted steps in a row with small Δf     */
+    int rejections;              /* rejected trial points                     */
+    int n_fref;                  /* choice 5: the last f values of iterates   */
+    double fref[NONMONOTONE];
     long sub_evaluations;        /* subproblem function evaluations (cheap)   */
     char limit_message[VS_ERROR_MSG_MAX];
 } dynq;
@@ -498,7 +504,7 @@ static double violation_allowance(const dynq *q, const double *xt)
     return VIOL_ALLOW * b * dd;
 }
 
-/* The answer so far (the evaluation layer's, optim_fd.c) and its f. */
+/* The answer so far (the evaluation layer's, optim_eval.c) and its f. */
 static const vs_optim_point *answer(const dynq *q)
 {
     return q->ev.have_best ? q->ev.best : q->ev.have_least ? q->ev.least : &q->cur;
@@ -521,9 +527,217 @@ static void dynq_free(dynq *q)
     free(q->yhi);
     free(q->y0);
     free(q->d);
+    free(q->xt);
     vs_optim_point_free(&q->cur);
     vs_optim_point_free(&q->trial);
     vs_optim_eval_free(&q->ev);
+}
+
+/* The vectors and the two points (after the evaluation layer's set-up). */
+static vs_status dynq_alloc(dynq *q)
+{
+    const int n = q->n, nc = 1 + q->m + q->r;
+    vs_status st;
+    double **vecs[] = {&q->rho, &q->rho0, &q->range, &q->lo, &q->hi, &q->ylo, &q->yhi,
+                       &q->y0,  &q->d,    &q->diag,  &q->diag_saved, &q->xt};
+    for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
+        *vecs[i] = calloc((size_t)n, sizeof(double));
+    q->curv = calloc((size_t)nc, sizeof *q->curv);
+    q->scale = calloc((size_t)nc, sizeof *q->scale);
+    int ok = q->curv && q->scale;
+    for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
+        ok = ok && *vecs[i];
+    if (!ok)
+        return vs_error_set(q->err, VS_ERR_MEMORY, "dynamic-q: out of memory");
+    if ((st = vs_optim_point_alloc(&q->cur, &q->ev, q->err)) != VS_OK)
+        return st;
+    return vs_optim_point_alloc(&q->trial, &q->ev, q->err);
+}
+
+/* Choice 6: x0 into the bounds and above the floor (into xt); choice 3: ρ(0). */
+static void start_point(dynq *q, const double *x0)
+{
+    const vs_optim_problem *p = q->p;
+    for (int k = 0; k < q->n; k++) {
+        double lo = p->lower ? p->lower[k] : -INFINITY, hi = p->upper ? p->upper[k] : INFINITY;
+        double x = fmin(fmax(x0[k], lo), hi);
+        q->xt[k] = fmax(x, p->floor);
+        q->range[k] = hi - fmax(lo, p->floor);
+        q->rho0[k] = q->o->delta * fmax(1.0, fabs(q->xt[k]));
+        if (isfinite(q->range[k]) && q->range[k] > 0)
+            q->rho0[k] = fmin(q->rho0[k], 0.5 * q->range[k]);
+        if (!(q->rho0[k] > 0)) /* a fixed variable (lower = upper) */
+            q->rho0[k] = 1e-300;
+        q->rho[k] = q->rho0[k];
+    }
+}
+
+/* The first iterate with its gradient (step 0 of the history); the
+ * evaluation limit before it is an error, not a stop. */
+static vs_status first_iterate(dynq *q, stop_kind *stop)
+{
+    vs_status st = evaluate(q, q->xt, 1, &q->cur, stop);
+    if (st != VS_OK)
+        return st;
+    if (*stop == STOP_LIMIT)
+        return vs_error_set(q->err, VS_ERR_INPUT, "dynamic-q: %s before the first gradient",
+                            q->limit_message);
+    if ((st = report(q, &q->cur, stop)) != VS_OK)
+        return st;
+    q->fref[q->n_fref++] = q->cur.f;
+    return VS_OK;
+}
+
+/* The trial point xt from the subproblem, with choice 8's stop tests on a
+ * short step: a short step ends the run only when the LINEAR model (f's
+ * curvature at its floor) predicts no relative decrease above εf within
+ * the move limits, or the move limits have collapsed; otherwise f's
+ * curvature was overestimated and is relaxed. *t is the subproblem's
+ * step fraction, *rel the step's relative length. */
+static vs_status propose_trial(dynq *q, double tau, double *t, double *rel, stop_kind *stop)
+{
+    const int n = q->n;
+    const double eps_f = q->o->eps_f;
+    double fpred = 0;
+    double xn = 1 + vs_vec_norm(q->cur.x, n);
+    vs_status st;
+    for (;;) {
+        if ((st = solve_subproblem(q, q->xt, t, &fpred)) != VS_OK)
+            return st;
+        double dx = 0;
+        for (int k = 0; k < n; k++)
+            dx += (q->xt[k] - q->cur.x[k]) * (q->xt[k] - q->cur.x[k]);
+        *rel = sqrt(dx) / xn;
+        if (*rel >= q->o->eps_x)
+            return VS_OK;
+        /* an infeasible iterate takes its short (restoration) step */
+        if (violation(q, &q->cur) > tau && *rel > RESTORE_MIN)
+            return VS_OK;
+        if (vs_vec_norm(q->rho, n) / xn < RHO_MIN * q->o->eps_x) {
+            *stop = STOP_RHO;
+            return VS_OK;
+        }
+        double afloor = curv_floor(q);
+        if (diag_max(q) <= afloor * (1 + 1e-12)) { /* this was the linear model */
+            if (fabs(q->cur.f - fpred) / (1 + fabs(q->cur.f)) < LIN_TOL * eps_f)
+                *stop = STOP_STEP;
+            return VS_OK; /* else: a short step that still promises a decrease */
+        }
+        memcpy(q->diag_saved, q->diag, (size_t)n * sizeof *q->diag);
+        double a_saved = q->curv[0];
+        q->curv[0] = afloor;
+        for (int k = 0; k < n; k++)
+            q->diag[k] = afloor;
+        if ((st = solve_subproblem(q, q->xt, t, &fpred)) != VS_OK)
+            return st;
+        if (fabs(q->cur.f - fpred) / (1 + fabs(q->cur.f)) < LIN_TOL * eps_f) {
+            *stop = STOP_STEP; /* stationary: even the linear model sees nothing */
+            return VS_OK;
+        }
+        q->curv[0] = fmax(afloor, a_saved * RELAX);
+        for (int k = 0; k < n; k++)
+            q->diag[k] = fmax(afloor, q->diag_saved[k] * RELAX);
+    }
+}
+
+/* Evaluate the trial point, decide its acceptance (choice 5, against the
+ * largest of the last NONMONOTONE iterates' f) and count the stall test
+ * (choice 8). *acc is set unless the evaluation limit stopped the run. */
+static vs_status judge_trial(dynq *q, double tau, double rel, int *acc, stop_kind *stop)
+{
+    const double eps_f = q->o->eps_f;
+    double best_before = answer(q)->f;
+    q->step++;
+    vs_status st = evaluate(q, q->xt, 1, &q->trial, stop);
+    if (st != VS_OK || *stop == STOP_LIMIT)
+        return st;
+    double vt = violation(q, &q->trial), vc = violation(q, &q->cur);
+    double fmaxref = -INFINITY;
+    for (int i = 0; i < q->n_fref; i++)
+        fmaxref = fmax(fmaxref, q->fref[i]);
+    *acc = accept(vt, q->trial.f, vc, fmaxref, tau, violation_allowance(q, q->xt));
+    if ((st = report(q, &q->trial, stop)) != VS_OK)
+        return st;
+    if (answer(q)->f < best_before - eps_f * (1 + fabs(best_before)) ||
+        (!q->o->spherical && rel > STALL_STEP))
+        q->stalled = 0;
+    else if (++q->stalled >= STALL_ITERATIONS)
+        *stop = STOP_STALL;
+    return VS_OK;
+}
+
+/* A rejected trial point: its values feed the constraint models (choice
+ * 2) and the move limits shrink (choice 3). */
+static void reject_trial(dynq *q, double t)
+{
+    q->rejections++;
+    update_curvatures(q, &q->trial, 1);
+    for (int k = 0; k < q->n; k++)
+        q->rho[k] *= SHRINK * fmin(1.0, t);
+    q->f_small = 0;
+}
+
+/* An accepted trial point becomes the iterate: the reference values
+ * (choice 5), the curvatures (choice 1), the move limits (choice 3) and
+ * the relative-change-in-f test (choice 8). */
+static void accept_trial(dynq *q, double t, stop_kind *stop)
+{
+    double fc = q->cur.f;
+    if (q->n_fref < NONMONOTONE)
+        q->fref[q->n_fref++] = q->trial.f;
+    else {
+        memmove(q->fref, q->fref + 1, (NONMONOTONE - 1) * sizeof *q->fref);
+        q->fref[NONMONOTONE - 1] = q->trial.f;
+    }
+    /* the new iterate; the old one becomes xᵖ of the curvature formula */
+    vs_optim_point tmp = q->cur;
+    q->cur = q->trial;
+    q->trial = tmp;
+    update_curvatures(q, &q->trial, 0);
+    for (int k = 0; k < q->n; k++)
+        if (t > GROW_AT)
+            q->rho[k] = fmin(q->rho[k] * GROW, GROW_MAX * q->rho0[k]);
+    for (int k = 0; k < q->n; k++)
+        if (isfinite(q->range[k]) && q->range[k] > 0)
+            q->rho[k] = fmin(q->rho[k], q->range[k]);
+    if (fabs(q->cur.f - fc) / (1 + fabs(fc)) < q->o->eps_f) {
+        if (++q->f_small >= F_TEST_COUNT)
+            *stop = STOP_FTOL;
+    } else {
+        q->f_small = 0;
+    }
+}
+
+/* The result: the answer is the best point by design (choice 5, no
+ * `last`), one phase summary (choice 9). */
+static void finish(dynq *q, stop_kind stop)
+{
+    vs_optim_result *res = q->res;
+    char how[VS_ERROR_MSG_MAX];
+    if (stop == STOP_LIMIT)
+        snprintf(how, sizeof how, "iteration %d: %.120s", q->step, q->limit_message);
+    else
+        snprintf(how, sizeof how, "iteration %d: %s", q->step, stop_text(stop));
+    vs_optim_result_finish(res, &q->ev, NULL,
+                           stop == STOP_STEP || stop == STOP_RHO || stop == STOP_FTOL ||
+                               stop == STOP_STALL,
+                           how);
+    res->n_phases = 1;
+    vs_optim_phase *ph = &res->phases[0];
+    memset(ph, 0, sizeof *ph);
+    ph->phase = 0;
+    ph->steps = q->step;
+    ph->restarts = q->rejections;
+    ph->evaluations = q->ev.evaluations;
+    double rmax = 0;
+    for (int k = 0; k < q->n; k++)
+        rmax = fmax(rmax, q->rho[k]);
+    ph->delta = rmax;
+    const vs_optim_point *ans = answer(q);
+    ph->F = ph->f = ans->f;
+    ph->grad_norm = ans->has_gradient ? vs_vec_norm(ans->df, q->n) : NAN;
+    ph->max_violation = res->max_violation;
+    snprintf(ph->stop, sizeof ph->stop, "%s", stop_text(stop));
 }
 
 vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_optim_options *o,
@@ -538,196 +752,42 @@ vs_status vs_optim_dynq(const vs_optim_problem *p, const double *x0, const vs_op
     q.n = p->n;
     q.m = p->m;
     q.r = p->r;
-    const int n = q.n, nc = 1 + q.m + q.r;
+    stop_kind stop = STOP_NONE;
     vs_status st = vs_optim_eval_init(&q.ev, p, o, err);
     if (st != VS_OK)
         return st;
-    double *xt = NULL;
-    double **vecs[] = {&q.rho, &q.rho0, &q.range, &q.lo, &q.hi, &q.ylo, &q.yhi,
-                       &q.y0,  &q.d,    &q.diag,  &q.diag_saved, &xt};
-    for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
-        *vecs[i] = calloc((size_t)n, sizeof(double));
-    q.curv = calloc((size_t)nc, sizeof *q.curv);
-    q.scale = calloc((size_t)nc, sizeof *q.scale);
-    int ok = q.curv && q.scale;
-    for (size_t i = 0; i < sizeof vecs / sizeof *vecs; i++)
-        ok = ok && *vecs[i];
-    if (!ok) {
-        st = vs_error_set(err, VS_ERR_MEMORY, "dynamic-q: out of memory");
+    if ((st = dynq_alloc(&q)) != VS_OK)
         goto out;
-    }
-    if ((st = vs_optim_point_alloc(&q.cur, &q.ev, err)) != VS_OK ||
-        (st = vs_optim_point_alloc(&q.trial, &q.ev, err)) != VS_OK)
+    start_point(&q, x0);
+    if ((st = first_iterate(&q, &stop)) != VS_OK)
         goto out;
-
-    /* choice 6: x0 into the bounds and above the floor; choice 3: ρ(0) */
-    for (int k = 0; k < n; k++) {
-        double lo = p->lower ? p->lower[k] : -INFINITY, hi = p->upper ? p->upper[k] : INFINITY;
-        double x = fmin(fmax(x0[k], lo), hi);
-        xt[k] = fmax(x, p->floor);
-        q.range[k] = hi - fmax(lo, p->floor);
-        q.rho0[k] = o->delta * fmax(1.0, fabs(xt[k]));
-        if (isfinite(q.range[k]) && q.range[k] > 0)
-            q.rho0[k] = fmin(q.rho0[k], 0.5 * q.range[k]);
-        if (!(q.rho0[k] > 0)) /* a fixed variable (lower = upper) */
-            q.rho0[k] = 1e-300;
-        q.rho[k] = q.rho0[k];
-    }
-    stop_kind stop = STOP_NONE;
-    int stalled = 0; /* iterations without a better best point */
-    st = evaluate(&q, xt, 1, &q.cur, &stop);
-    if (st != VS_OK)
-        goto out;
-    if (stop == STOP_LIMIT) {
-        st = vs_error_set(err, VS_ERR_INPUT, "dynamic-q: %s before the first gradient",
-                          q.limit_message);
-        goto out;
-    }
-    if ((st = report(&q, &q.cur, &stop)) != VS_OK)
-        goto out;
-
-    const double tau = o->feasibility * VS_OPTIM_AIM, eps_f = o->eps_f; /* optim.h */
-    int iterations = 0, f_small = 0, rejections = 0, n_fref = 0;
-    double fref[NONMONOTONE];
-    fref[n_fref++] = q.cur.f;
+    const double tau = o->feasibility * VS_OPTIM_AIM; /* optim.h */
     while (stop == STOP_NONE) {
-        if (iterations >= o->max_steps) {
+        if (q.step >= o->max_steps) {
             stop = STOP_STEPS;
             break;
         }
-        double t = 0, fpred = 0;
-        /* choice 8: a short step ends the run only when the LINEAR model
-         * (f's curvature at its floor) predicts no relative decrease above
-         * εf within the move limits, or the move limits have collapsed;
-         * otherwise f's curvature was overestimated and is relaxed */
-        double xn = 1 + vs_vec_norm(q.cur.x, n), rel = 0;
-        for (;;) {
-            if ((st = solve_subproblem(&q, xt, &t, &fpred)) != VS_OK)
-                goto out;
-            double dx = 0;
-            for (int k = 0; k < n; k++)
-                dx += (xt[k] - q.cur.x[k]) * (xt[k] - q.cur.x[k]);
-            rel = sqrt(dx) / xn;
-            if (rel >= o->eps_x)
-                break;
-            /* an infeasible iterate takes its short (restoration) step */
-            if (violation(&q, &q.cur) > tau && rel > RESTORE_MIN)
-                break;
-            if (vs_vec_norm(q.rho, n) / xn < RHO_MIN * o->eps_x) {
-                stop = STOP_RHO;
-                break;
-            }
-            double afloor = curv_floor(&q);
-            if (diag_max(&q) <= afloor * (1 + 1e-12)) { /* this was the linear model */
-                if (fabs(q.cur.f - fpred) / (1 + fabs(q.cur.f)) < LIN_TOL * eps_f)
-                    stop = STOP_STEP;
-                break; /* else: a short step that still promises a decrease */
-            }
-            memcpy(q.diag_saved, q.diag, (size_t)n * sizeof *q.diag);
-            double a_saved = q.curv[0];
-            q.curv[0] = afloor;
-            for (int k = 0; k < n; k++)
-                q.diag[k] = afloor;
-            if ((st = solve_subproblem(&q, xt, &t, &fpred)) != VS_OK)
-                goto out;
-            if (fabs(q.cur.f - fpred) / (1 + fabs(q.cur.f)) < LIN_TOL * eps_f) {
-                stop = STOP_STEP; /* stationary: even the linear model sees nothing */
-                break;
-            }
-            q.curv[0] = fmax(afloor, a_saved * RELAX);
-            for (int k = 0; k < n; k++)
-                q.diag[k] = fmax(afloor, q.diag_saved[k] * RELAX);
-        }
+        double t = 0, rel = 0;
+        int acc = 0;
+        if ((st = propose_trial(&q, tau, &t, &rel, &stop)) != VS_OK)
+            goto out;
         if (stop != STOP_NONE)
             break;
-        double best_before = answer(&q)->f;
-        iterations++;
-        q.step++;
-        st = evaluate(&q, xt, 1, &q.trial, &stop);
-        if (st != VS_OK)
+        if ((st = judge_trial(&q, tau, rel, &acc, &stop)) != VS_OK)
             goto out;
-        if (stop == STOP_LIMIT)
+        /* a stop by the progress callback still takes the point's
+         * acceptance into the iterate and the move limits */
+        if (stop == STOP_LIMIT || stop == STOP_STALL)
             break;
-        double vt = violation(&q, &q.trial), vc = violation(&q, &q.cur);
-        double fmaxref = -INFINITY;
-        for (int i = 0; i < n_fref; i++)
-            fmaxref = fmax(fmaxref, fref[i]);
-        int acc = accept(vt, q.trial.f, vc, fmaxref, tau, violation_allowance(&q, xt));
-        if ((st = report(&q, &q.trial, &stop)) != VS_OK)
-            goto out;
-        if (answer(&q)->f < best_before - eps_f * (1 + fabs(best_before)) ||
-            (!o->spherical && rel > STALL_STEP))
-            stalled = 0;
-        else if (++stalled >= STALL_ITERATIONS) {
-            stop = STOP_STALL;
-            break;
-        }
-        if (!acc) {
-            rejections++;
-            update_curvatures(&q, &q.trial, 1); /* choice 2 */
-            for (int k = 0; k < n; k++)
-                q.rho[k] *= SHRINK * fmin(1.0, t);
-            f_small = 0;
-            continue;
-        }
-        double fc = q.cur.f;
-        if (n_fref < NONMONOTONE)
-            fref[n_fref++] = q.trial.f;
-        else {
-            memmove(fref, fref + 1, (NONMONOTONE - 1) * sizeof *fref);
-            fref[NONMONOTONE - 1] = q.trial.f;
-        }
-        /* the new iterate; the old one becomes xᵖ of the curvature formula */
-        vs_optim_point tmp = q.cur;
-        q.cur = q.trial;
-        q.trial = tmp;
-        update_curvatures(&q, &q.trial, 0); /* choice 1 */
-        for (int k = 0; k < n; k++)
-            if (t > GROW_AT) /* choice 3 */
-                q.rho[k] = fmin(q.rho[k] * GROW, GROW_MAX * q.rho0[k]);
-        for (int k = 0; k < n; k++)
-            if (isfinite(q.range[k]) && q.range[k] > 0)
-                q.rho[k] = fmin(q.rho[k], q.range[k]);
-        (void)fpred;
-        if (fabs(q.cur.f - fc) / (1 + fabs(fc)) < eps_f) {
-            if (++f_small >= F_TEST_COUNT)
-                stop = STOP_FTOL;
-        } else {
-            f_small = 0;
-        }
+        if (acc)
+            accept_trial(&q, t, &stop);
+        else
+            reject_trial(&q, t);
     }
-    if (stop == STOP_NONE)
-        stop = STOP_STEPS;
-    char how[VS_ERROR_MSG_MAX];
-    if (stop == STOP_LIMIT)
-        snprintf(how, sizeof how, "iteration %d: %.120s", iterations, q.limit_message);
-    else
-        snprintf(how, sizeof how, "iteration %d: %s", iterations, stop_text(stop));
-    /* the answer is the best point by design (choice 5): no `last` */
-    vs_optim_result_finish(res, &q.ev, NULL,
-                           stop == STOP_STEP || stop == STOP_RHO || stop == STOP_FTOL ||
-                               stop == STOP_STALL,
-                           how);
-    res->n_phases = 1;
-    vs_optim_phase *ph = &res->phases[0];
-    memset(ph, 0, sizeof *ph);
-    ph->phase = 0;
-    ph->steps = iterations;
-    ph->restarts = rejections;
-    ph->evaluations = q.ev.evaluations;
-    double rmax = 0;
-    for (int k = 0; k < n; k++)
-        rmax = fmax(rmax, q.rho[k]);
-    ph->delta = rmax;
-    const vs_optim_point *ans = answer(&q);
-    ph->F = ph->f = ans->f;
-    ph->grad_norm = ans->has_gradient ? vs_vec_norm(ans->df, n) : NAN;
-    ph->max_violation = res->max_violation;
-    snprintf(ph->stop, sizeof ph->stop, "%s", stop_text(stop));
+    finish(&q, stop);
 out:
     res->evaluations = q.ev.evaluations;
     res->gradients = q.ev.gradients;
-    free(xt);
     dynq_free(&q);
     return st;
 }
