@@ -377,144 +377,192 @@ static int noise_stop(lfopc *c, noise_meter *nm, const double *x, const double *
     return nm->low >= NOISE_STEPS;
 }
 
+/* The state of one LFOP trajectory besides its vectors (lfop_work). */
+typedef struct lfop_state {
+    double dt, p;       /* time step and its magnification                   */
+    double Fbest, Fk;   /* lowest F seen; F at the current position x_k      */
+    int interferences;  /* in a row since the last accepted step             */
+    int s, j;           /* non-descent steps in a row; LFOP's j              */
+    int accepted_step;  /* the trial is the first from x_k (no midpoint yet) */
+    noise_meter nm;
+} lfop_state;
+
+/* The particle at `start` with its first velocity (a step of length δ/10);
+ * returns 1 when the start already passes the gradient test. */
+static int lfop_begin(lfopc *c, lfop_work *w, const vs_optim_point *start, double delta,
+                      lfop_state *ls)
+{
+    const int n = c->n;
+    vs_optim_point_copy(&w->cur, start, &c->ev);
+    vs_optim_point_copy(&w->best, start, &c->ev);
+    double F = force(c, &w->cur, w->ak);
+    double an = vs_vec_norm(w->ak, n);
+    memset(ls, 0, sizeof *ls);
+    ls->Fbest = ls->Fk = F;
+    if (an <= c->o->eps_g)
+        return 1;
+    ls->dt = sqrt(delta / (5 * an)); /* first step of length δ/10 */
+    for (int i = 0; i < n; i++) {
+        w->v[i] = 0.5 * w->ak[i] * ls->dt;
+        w->xk[i] = w->cur.x[i];
+        w->xprev[i] = w->xk[i];
+        w->vprev[i] = w->v[i];
+    }
+    ls->j = LFOP_J;
+    ls->p = 1;
+    return 0;
+}
+
+/* Step control (the step limit δ, the magnification of Δt, deviation 1's
+ * halving) and the new position xnew, held in the box. */
+static void lfop_next_position(const lfopc *c, lfop_work *w, double delta, lfop_state *ls)
+{
+    const int n = c->n, literal = c->o->literal;
+    double vn = vs_vec_norm(w->v, n);
+    int limited = 0;
+    if (vn * ls->dt < delta) {
+        ls->p += LFOP_DELTA1;
+        ls->dt *= ls->p;
+    } else {
+        limited = 1;
+    }
+    if (!literal) {
+        vn = vs_vec_norm(w->v, n);
+        if (vn * ls->dt > delta) /* limit after the magnification too */
+            limited = 1;
+    }
+    if (limited && vn > 0)
+        for (int i = 0; i < n; i++)
+            w->v[i] *= delta / (ls->dt * vn);
+    if (ls->s >= LFOP_M && (limited || !literal)) { /* deviation 1 */
+        ls->dt /= 2;
+        for (int i = 0; i < n; i++) {
+            w->xk[i] = 0.5 * (w->xk[i] + w->xprev[i]);
+            w->v[i] = 0.25 * (w->v[i] + w->vprev[i]);
+        }
+        ls->s = 0;
+    }
+    for (int i = 0; i < n; i++)
+        w->xnew[i] = w->xk[i] + w->v[i] * ls->dt;
+    hold_in_box(c, w->xnew, w->v);
+}
+
+/* The trial point accepted (its kinetic energy rose: F fell): it becomes
+ * x_k; deviation 13's noise test may stop the run. */
+static void lfop_accept(lfopc *c, lfop_work *w, lfop_state *ls, double Fn, stop_kind *stop)
+{
+    ls->interferences = 0;
+    int quiet = c->noise_on && noise_stop(c, &ls->nm, w->xk, w->ak, ls->Fk, w->trial.x, w->anew, Fn);
+    ls->Fk = Fn;
+    for (int i = 0; i < c->n; i++) {
+        w->xprev[i] = w->xk[i];
+        w->vprev[i] = w->v[i];
+        w->xk[i] = w->trial.x[i];
+        w->v[i] = w->vnew[i];
+        w->ak[i] = w->anew[i];
+    }
+    vs_optim_point_copy(&w->cur, &w->trial, &c->ev);
+    if (quiet)
+        *stop = STOP_NOISE;
+}
+
+/* Interference: back to the midpoint, energy out (halved with Δt after an
+ * unstable step, deviation 10). */
+static void lfop_interfere(const lfopc *c, lfop_work *w, lfop_state *ls, int unstable)
+{
+    ls->interferences++;
+    for (int i = 0; i < c->n; i++) {
+        w->xnew[i] = 0.5 * (w->trial.x[i] + w->xk[i]);
+        if (unstable)
+            w->v[i] = 0.5 * w->v[i];
+        else
+            w->v[i] = ls->interferences <= ls->j ? 0.25 * (w->vnew[i] + w->v[i]) : 0;
+        w->ak[i] = w->anew[i];
+    }
+    if (unstable)
+        ls->dt /= 2;
+    if (ls->interferences > ls->j)
+        ls->j = 1;
+    hold_in_box(c, w->xnew, w->v);
+    ls->accepted_step = 0;
+}
+
+/* Step 8: the gradient at xnew, the stop tests there, then the point is
+ * accepted (*moved) or interferes. */
+static vs_status lfop_trial(lfopc *c, lfop_work *w, double eps_x, lfop_state *ls,
+                            stop_kind *stop, int *moved)
+{
+    const int n = c->n, literal = c->o->literal;
+    vs_status st = evaluate(c, w->xnew, &w->trial, stop);
+    if (st != VS_OK || *stop != STOP_NONE)
+        return st;
+    c->step++;
+    c->phase_steps++;
+    double Fn = force(c, &w->trial, w->anew);
+    double ann = vs_vec_norm(w->anew, n);
+    for (int i = 0; i < n; i++)
+        w->vnew[i] = w->v[i] + w->anew[i] * ls->dt;
+    if (vs_vec_dot(w->anew, w->ak, n) > 0) {
+        ls->s = 0;
+    } else {
+        ls->s++;
+        ls->p = 1;
+    }
+    if (Fn < ls->Fbest) {
+        ls->Fbest = Fn;
+        vs_optim_point_copy(&w->best, &w->trial, &c->ev);
+    }
+    st = report(c, &w->trial, Fn, ann, ls->dt, stop);
+    if (st != VS_OK || *stop != STOP_NONE)
+        return st;
+    double dx = vs_vec_dist(w->trial.x, w->xk, n);
+    if (ann <= c->o->eps_g)
+        *stop = STOP_GRADIENT;
+    else if (dx < eps_x &&
+             (ls->accepted_step || literal || ls->interferences >= STUCK_INTERFERENCES))
+        *stop = STOP_STEP; /* deviation 7 */
+    else if (c->phase_steps >= c->o->max_steps)
+        *stop = STOP_STEPS;
+    if (*stop != STOP_NONE) {
+        vs_optim_point_copy(&w->cur, &w->trial, &c->ev);
+        return VS_OK;
+    }
+    /* deviation 10: a rise of F beyond the kinetic energy the
+     * particle had is not motion but a blown-up integration step */
+    double vkn = vs_vec_norm(w->v, n);
+    int unstable = !literal && Fn - ls->Fk > WALL_FACTOR * 0.5 * vkn * vkn;
+    if (!unstable && vs_vec_norm(w->vnew, n) > vs_vec_norm(w->v, n)) { /* kinetic energy rose: F fell */
+        lfop_accept(c, w, ls, Fn, stop);
+        *moved = 1;
+    } else {
+        lfop_interfere(c, w, ls, unstable);
+    }
+    return VS_OK;
+}
+
 /* One LFOP run from `start` (evaluated, with gradients), step limit delta,
  * step tolerance eps_x; steps count into c->phase_steps against max_steps.
  * `out` gets the result (best point, or the last one when literal). */
 static vs_status lfop_run(lfopc *c, lfop_work *w, const vs_optim_point *start, double delta,
                           double eps_x, vs_optim_point *out, stop_kind *stop)
 {
-    const int n = c->n, literal = c->o->literal;
-    const double eps_g = c->o->eps_g;
-    vs_status st;
-    vs_optim_point_copy(&w->cur, start, &c->ev);
-    vs_optim_point_copy(&w->best, start, &c->ev);
-    double F = force(c, &w->cur, w->ak), Fbest = F, Fk = F;
-    double an = vs_vec_norm(w->ak, n);
+    lfop_state ls;
     *stop = STOP_NONE;
-    if (an <= eps_g) {
+    if (lfop_begin(c, w, start, delta, &ls)) {
         *stop = STOP_GRADIENT;
         vs_optim_point_copy(out, &w->cur, &c->ev);
         return VS_OK;
     }
-    double dt = sqrt(delta / (5 * an)); /* first step of length δ/10 */
-    for (int i = 0; i < n; i++) {
-        w->v[i] = 0.5 * w->ak[i] * dt;
-        w->xk[i] = w->cur.x[i];
-        w->xprev[i] = w->xk[i];
-        w->vprev[i] = w->v[i];
-    }
-    int interferences = 0, s = 0, j = LFOP_J;
-    double p = 1;
-    noise_meter nm = {{0}, 0, 0};
-    for (;;) {
-        /* step control */
-        double vn = vs_vec_norm(w->v, n);
-        int limited = 0;
-        if (vn * dt < delta) {
-            p += LFOP_DELTA1;
-            dt *= p;
-        } else {
-            limited = 1;
-        }
-        if (!literal) {
-            vn = vs_vec_norm(w->v, n);
-            if (vn * dt > delta) /* limit after the magnification too */
-                limited = 1;
-        }
-        if (limited && vn > 0)
-            for (int i = 0; i < n; i++)
-                w->v[i] *= delta / (dt * vn);
-        if (s >= LFOP_M && (limited || !literal)) { /* deviation 1 */
-            dt /= 2;
-            for (int i = 0; i < n; i++) {
-                w->xk[i] = 0.5 * (w->xk[i] + w->xprev[i]);
-                w->v[i] = 0.25 * (w->v[i] + w->vprev[i]);
-            }
-            s = 0;
-        }
-        for (int i = 0; i < n; i++)
-            w->xnew[i] = w->xk[i] + w->v[i] * dt;
-        hold_in_box(c, w->xnew, w->v);
-        int accepted_step = 1;
-        for (;;) { /* step 8: gradient at the new point */
-            st = evaluate(c, w->xnew, &w->trial, stop);
-            if (st != VS_OK || *stop != STOP_NONE)
-                goto done;
-            c->step++;
-            c->phase_steps++;
-            double Fn = force(c, &w->trial, w->anew);
-            double ann = vs_vec_norm(w->anew, n);
-            for (int i = 0; i < n; i++)
-                w->vnew[i] = w->v[i] + w->anew[i] * dt;
-            if (vs_vec_dot(w->anew, w->ak, n) > 0) {
-                s = 0;
-            } else {
-                s++;
-                p = 1;
-            }
-            if (Fn < Fbest) {
-                Fbest = Fn;
-                vs_optim_point_copy(&w->best, &w->trial, &c->ev);
-            }
-            st = report(c, &w->trial, Fn, ann, dt, stop);
-            if (st != VS_OK || *stop != STOP_NONE)
-                goto done;
-            double dx = vs_vec_dist(w->trial.x, w->xk, n);
-            if (ann <= eps_g)
-                *stop = STOP_GRADIENT;
-            else if (dx < eps_x && (accepted_step || literal || interferences >= STUCK_INTERFERENCES))
-                *stop = STOP_STEP; /* deviation 7 */
-            else if (c->phase_steps >= c->o->max_steps)
-                *stop = STOP_STEPS;
-            if (*stop != STOP_NONE) {
-                vs_optim_point_copy(&w->cur, &w->trial, &c->ev);
-                goto done;
-            }
-            /* deviation 10: a rise of F beyond the kinetic energy the
-             * particle had is not motion but a blown-up integration step */
-            double vkn = vs_vec_norm(w->v, n);
-            int unstable = !literal && Fn - Fk > WALL_FACTOR * 0.5 * vkn * vkn;
-            if (!unstable && vs_vec_norm(w->vnew, n) > vs_vec_norm(w->v, n)) { /* kinetic energy rose: F fell */
-                interferences = 0;
-                int quiet = c->noise_on &&
-                            noise_stop(c, &nm, w->xk, w->ak, Fk, w->trial.x, w->anew, Fn);
-                Fk = Fn;
-                for (int i = 0; i < n; i++) {
-                    w->xprev[i] = w->xk[i];
-                    w->vprev[i] = w->v[i];
-                    w->xk[i] = w->trial.x[i];
-                    w->v[i] = w->vnew[i];
-                    w->ak[i] = w->anew[i];
-                }
-                vs_optim_point_copy(&w->cur, &w->trial, &c->ev);
-                if (quiet) {
-                    *stop = STOP_NOISE;
-                    goto done;
-                }
-                break;
-            }
-            /* interference: back to the midpoint, energy out */
-            interferences++;
-            for (int i = 0; i < n; i++) {
-                w->xnew[i] = 0.5 * (w->trial.x[i] + w->xk[i]);
-                if (unstable)
-                    w->v[i] = 0.5 * w->v[i];
-                else
-                    w->v[i] = interferences <= j ? 0.25 * (w->vnew[i] + w->v[i]) : 0;
-                w->ak[i] = w->anew[i];
-            }
-            if (unstable)
-                dt /= 2;
-            if (interferences > j)
-                j = 1;
-            hold_in_box(c, w->xnew, w->v);
-            accepted_step = 0;
+    while (*stop == STOP_NONE) {
+        lfop_next_position(c, w, delta, &ls);
+        ls.accepted_step = 1;
+        for (int moved = 0; !moved && *stop == STOP_NONE;) {
+            vs_status st = lfop_trial(c, w, eps_x, &ls, stop, &moved);
+            if (st != VS_OK)
+                return st;
         }
     }
-done:
-    if (st != VS_OK)
-        return st;
-    vs_optim_point_copy(out, literal ? &w->cur : &w->best, &c->ev);
+    vs_optim_point_copy(out, c->o->literal ? &w->cur : &w->best, &c->ev);
     return VS_OK;
 }
 
