@@ -732,6 +732,118 @@ out:
     return st;
 }
 
+/* One phase's LFOP from pt: its start reported, then the run with
+ * deviation 5's restarts (not when the callback stopped at the start). */
+static vs_status run_phase(lfopc *c, lfop_work *w, vs_optim_point *pt, double delta,
+                           double eps_x, stop_kind *stop, int *restarts)
+{
+    *stop = STOP_NONE;
+    vs_status st = phase_start(c, pt, stop);
+    if (st == VS_OK && *stop == STOP_NONE)
+        st = lfop(c, w, pt, delta, eps_x, stop, restarts);
+    return st;
+}
+
+/* Phase 0: P(x, μ0) from x0. */
+static vs_status phase0(lfopc *c, lfop_work *w, vs_optim_point *pt, const double *x0,
+                        stop_kind *stop, int *restarts)
+{
+    c->phase = 0;
+    c->mu = c->o->xmu;
+    c->with_f = 1;
+    vs_status st = evaluate(c, x0, pt, stop);
+    if (st != VS_OK)
+        return st;
+    if (*stop == STOP_LIMIT)
+        return vs_error_set(c->err, VS_ERR_INPUT, "lfopc: %s before the first gradient",
+                            c->limit_message);
+    if ((st = run_phase(c, w, pt, c->o->delta, c->o->eps_x, stop, restarts)) != VS_OK)
+        return st;
+    phase_summary(c, pt, c->o->delta, 0, *restarts, *stop);
+    return VS_OK;
+}
+
+/* Phase 1: P(x, μ1) from x*(μ0), step limit *delta1 (deviation 2); marks
+ * the inequalities violated at its end active (for phase 2). */
+static vs_status phase1(lfopc *c, lfop_work *w, vs_optim_point *pt, stop_kind *stop,
+                        int *restarts, double *delta1, int *n_active)
+{
+    c->phase = 1;
+    c->mu = c->o->xmumax;
+    c->phase_steps = 0;
+    long evals0 = c->ev.evaluations;
+    *delta1 = c->o->literal ? c->o->delta : c->o->delta / 10; /* deviation 2 */
+    vs_status st = run_phase(c, w, pt, *delta1, c->o->eps_x, stop, restarts);
+    if (st != VS_OK)
+        return st;
+    *n_active = 0;
+    for (int j = 0; j < c->mb; j++)
+        *n_active += c->active[j] = pt->g[j] > 0;
+    phase_summary(c, pt, *delta1, evals0, *restarts, *stop);
+    return VS_OK;
+}
+
+/* Deviation 3: phase 2's step limit from the distance to the active
+ * constraints at pt, 2·max(|c_j|/‖∇c_j‖), at most delta1. */
+static double phase2_delta(const lfopc *c, const vs_optim_point *pt, double delta1)
+{
+    double d = 0;
+    for (int j = 0; j < c->r; j++) {
+        double gn = vs_vec_norm(pt->dh + (size_t)j * c->n, c->n);
+        if (gn > 0)
+            d = fmax(d, fabs(pt->h[j]) / gn);
+    }
+    for (int j = 0; j < c->mb; j++) {
+        double gn = vs_vec_norm(pt->dg + (size_t)j * c->n, c->n);
+        if (c->active[j] && gn > 0)
+            d = fmax(d, fabs(pt->g[j]) / gn);
+    }
+    return fmin(delta1, fmax(2 * d, 1e-12));
+}
+
+/* Phase 2: μ1·(Σ h² + Σ_active g²) from x*(μ1), then deviation 8's
+ * projection onto the constraints. */
+static vs_status phase2(lfopc *c, lfop_work *w, vs_optim_point *pt, stop_kind *stop,
+                        int *restarts, double delta1)
+{
+    const vs_optim_options *o = c->o;
+    c->phase = 2;
+    c->with_f = 0;
+    c->phase_steps = 0;
+    long evals0 = c->ev.evaluations;
+    double delta2 = delta1, eps_x2 = o->eps_x;
+    if (!o->literal) { /* deviation 3 */
+        delta2 = phase2_delta(c, pt, delta1);
+        eps_x2 = o->eps_x * delta2 / o->delta;
+    }
+    vs_status st = run_phase(c, w, pt, delta2, eps_x2, stop, restarts);
+    if (st != VS_OK)
+        return st;
+    if (!o->literal && *stop != STOP_LIMIT && *stop != STOP_USER) {
+        stop_kind pstop = STOP_NONE;
+        if ((st = project(c, w, pt, &pstop)) != VS_OK)
+            return st;
+        if (pstop != STOP_NONE)
+            *stop = pstop;
+    }
+    phase_summary(c, pt, delta2, evals0, *restarts, *stop);
+    return VS_OK;
+}
+
+/* The result: the answer and how the last phase stopped. */
+static void finish(lfopc *c, const vs_optim_point *pt, stop_kind stop)
+{
+    char how[VS_ERROR_MSG_MAX];
+    if (stop == STOP_LIMIT)
+        snprintf(how, sizeof how, "phase %d: %.140s", c->phase, c->limit_message);
+    else if (stop == STOP_NOISE)
+        snprintf(how, sizeof how, "phase %d: %s (%.3g)", c->phase, stop_text(stop), c->noise);
+    else
+        snprintf(how, sizeof how, "phase %d: %s", c->phase, stop_text(stop));
+    vs_optim_result_finish(c->res, &c->ev, pt,
+                           stop == STOP_GRADIENT || stop == STOP_STEP || stop == STOP_NOISE, how);
+}
+
 vs_status vs_optim_lfopc(const vs_optim_problem *p, const double *x0, const vs_optim_options *o,
                          vs_optim_result *res, vs_error *err)
 {
@@ -761,99 +873,21 @@ vs_status vs_optim_lfopc(const vs_optim_problem *p, const double *x0, const vs_o
 
     stop_kind stop = STOP_NONE;
     int restarts = 0;
-    double delta = o->delta;
-    long evals0 = 0;
-    /* ---- phase 0: P(x, μ0) from x0 ---- */
-    c.phase = 0;
-    c.mu = o->xmu;
-    c.with_f = 1;
-    st = evaluate(&c, x0, &pt, &stop);
-    if (st != VS_OK)
+    if ((st = phase0(&c, &w, &pt, x0, &stop, &restarts)) != VS_OK)
         goto out;
-    if (stop == STOP_LIMIT) {
-        st = vs_error_set(err, VS_ERR_INPUT, "lfopc: %s before the first gradient",
-                          c.limit_message);
-        goto out;
-    }
-    if ((st = phase_start(&c, &pt, &stop)) != VS_OK)
-        goto out;
-    if (stop == STOP_NONE)
-        st = lfop(&c, &w, &pt, delta, o->eps_x, &stop, &restarts);
-    if (st != VS_OK)
-        goto out;
-    phase_summary(&c, &pt, delta, evals0, restarts, stop);
     int violated = c.r > 0;
     for (int j = 0; j < c.mb; j++)
         violated |= pt.g[j] > 0;
-
-    /* ---- phase 1: P(x, μ1) from x*(μ0) ---- */
     if (violated && stop != STOP_LIMIT && stop != STOP_USER) {
-        c.phase = 1;
-        c.mu = o->xmumax;
-        c.phase_steps = 0;
-        evals0 = c.ev.evaluations;
-        double delta1 = o->literal ? delta : delta / 10; /* deviation 2 */
-        stop = STOP_NONE;
-        if ((st = phase_start(&c, &pt, &stop)) != VS_OK)
-            goto out;
-        if (stop == STOP_NONE)
-            st = lfop(&c, &w, &pt, delta1, o->eps_x, &stop, &restarts);
-        if (st != VS_OK)
-            goto out;
+        double delta1 = 0;
         int n_active = 0;
-        for (int j = 0; j < c.mb; j++)
-            n_active += c.active[j] = pt.g[j] > 0;
-        phase_summary(&c, &pt, delta1, evals0, restarts, stop);
-
-        /* ---- phase 2: μ1·(Σ h² + Σ_active g²) from x*(μ1) ---- */
-        if ((n_active > 0 || c.r > 0) && stop != STOP_LIMIT && stop != STOP_USER) {
-            c.phase = 2;
-            c.with_f = 0;
-            c.phase_steps = 0;
-            evals0 = c.ev.evaluations;
-            double delta2 = delta1, eps_x2 = o->eps_x;
-            if (!o->literal) { /* deviation 3 */
-                double d = 0;
-                for (int j = 0; j < c.r; j++) {
-                    double gn = vs_vec_norm(pt.dh + (size_t)j * c.n, c.n);
-                    if (gn > 0)
-                        d = fmax(d, fabs(pt.h[j]) / gn);
-                }
-                for (int j = 0; j < c.mb; j++) {
-                    double gn = vs_vec_norm(pt.dg + (size_t)j * c.n, c.n);
-                    if (c.active[j] && gn > 0)
-                        d = fmax(d, fabs(pt.g[j]) / gn);
-                }
-                delta2 = fmin(delta1, fmax(2 * d, 1e-12));
-                eps_x2 = o->eps_x * delta2 / delta;
-            }
-            stop = STOP_NONE;
-            if ((st = phase_start(&c, &pt, &stop)) != VS_OK)
-                goto out;
-            if (stop == STOP_NONE)
-                st = lfop(&c, &w, &pt, delta2, eps_x2, &stop, &restarts);
-            if (st != VS_OK)
-                goto out;
-            if (!o->literal && stop != STOP_LIMIT && stop != STOP_USER) {
-                stop_kind pstop = STOP_NONE;
-                if ((st = project(&c, &w, &pt, &pstop)) != VS_OK)
-                    goto out;
-                if (pstop != STOP_NONE)
-                    stop = pstop;
-            }
-            phase_summary(&c, &pt, delta2, evals0, restarts, stop);
-        }
+        if ((st = phase1(&c, &w, &pt, &stop, &restarts, &delta1, &n_active)) != VS_OK)
+            goto out;
+        if ((n_active > 0 || c.r > 0) && stop != STOP_LIMIT && stop != STOP_USER &&
+            (st = phase2(&c, &w, &pt, &stop, &restarts, delta1)) != VS_OK)
+            goto out;
     }
-
-    char how[VS_ERROR_MSG_MAX];
-    if (stop == STOP_LIMIT)
-        snprintf(how, sizeof how, "phase %d: %.140s", c.phase, c.limit_message);
-    else if (stop == STOP_NOISE)
-        snprintf(how, sizeof how, "phase %d: %s (%.3g)", c.phase, stop_text(stop), c.noise);
-    else
-        snprintf(how, sizeof how, "phase %d: %s", c.phase, stop_text(stop));
-    vs_optim_result_finish(res, &c.ev, &pt,
-                           stop == STOP_GRADIENT || stop == STOP_STEP || stop == STOP_NOISE, how);
+    finish(&c, &pt, stop);
 out:
     res->evaluations = c.ev.evaluations;
     res->gradients = c.ev.gradients;
