@@ -113,7 +113,9 @@ local function compose(part) for name, fn in pairs(part) do vs.plot[name] = fn e
 compose(require "vehsim.plot_run")     -- run (time histories), channel_unit
 compose(require "vehsim.plot_more")    -- operating_range, spectrum, wrap
 compose(require "vehsim.plot_linear")  -- frf, modes, ride_spectrum
-vs.tyre = require "vehsim.tyre"  -- tyre contact rig tests; adds vs.plot.tyre_sweep, tyre_spokes
+local tyre = require "vehsim.tyre"      -- tyre contact rig tests and their plots
+vs.tyre = tyre.tyre
+compose(tyre.plot)                     -- tyre_sweep, tyre_spokes, tyre_spokes_run
 vs.show = require("vehsim.show").show
 vs.is = require("vehsim.util").is         -- vs.is(x, "run"): the one type table (vehsim.util.types)
 vs.report = require "vehsim.report"

@@ -1,6 +1,7 @@
 -- vehsim.tyre — the tyre contact models on their own: rig tests and pictures.
 --
---   local tyre = require "vehsim.tyre"      (also vs.tyre)
+--   local tyre = require("vehsim.tyre").tyre      (also vs.tyre)
+--   require("vehsim.tyre").plot: the plot functions below, composed into vs.plot by init.lua
 --
 -- tyre.contact(route | nil, { radius =, x =, y =, vx = 0, vy = 0,
 --                             model = "sector" | "sector_exact" | "point", spokes = 40 })
@@ -25,7 +26,7 @@
 --   horizontal = δ·A·sin φ (+ forward), or, with a linear stiffness k (N/m), those
 --   times k (N).
 --
--- Plots (added to vs.plot):
+-- Plots (returned apart, as .plot; init.lua composes them into vs.plot):
 -- plot.tyre_sweep(route, file, { radius =, height =, deflection =, from =, to =, step =,
 --                               k =, spokes =, title =, size =, vlines = })
 --   vertical force and φ against wheel position, point follower vs sector, two panels.
@@ -142,12 +143,14 @@ function M.sweep(route, opts) return sweep(route, opts, "vs.tyre.sweep", 1) end
 ---------------------------------------------------------------------------
 -- Plots
 ---------------------------------------------------------------------------
+local P = {} -- the plot functions, composed into vs.plot by init.lua
+
 local POINT_COLOR, SECTOR_COLOR = "#1f77b4", "#d62728"
 
 local PLOT_SWEEP_OPTIONS = { title = true, size = true, vlines = true, output = true }
 for name in pairs(SWEEP_OPTIONS) do PLOT_SWEEP_OPTIONS[name] = true end
 
-function plot.tyre_sweep(route, file, opts)
+function P.tyre_sweep(route, file, opts)
   local fn = "vs.plot.tyre_sweep"
   opts = opts or {}
   check_names(opts, PLOT_SWEEP_OPTIONS, fn, 2)
@@ -283,7 +286,7 @@ local function spokes_picture(route, wheels, file, opts, fn)
   }
 end
 
-function plot.tyre_spokes(route, file, opts)
+function P.tyre_spokes(route, file, opts)
   local fn = "vs.plot.tyre_spokes"
   check_route(route, fn, 2)
   opts = opts or {}
@@ -305,7 +308,7 @@ local function interpolate(t, y, at)
   return y[#y]
 end
 
-function plot.tyre_spokes_run(run, axle, times, file, opts)
+function P.tyre_spokes_run(run, axle, times, file, opts)
   local fn = "vs.plot.tyre_spokes_run"
   opts = opts or {}
   if not util.is(run, "run") then fail("%s: give a run", fn) end
@@ -335,4 +338,4 @@ function plot.tyre_spokes_run(run, axle, times, file, opts)
   return spokes_picture(opts.route, wheels, file, o, fn)
 end
 
-return M
+return { tyre = M, plot = P }
