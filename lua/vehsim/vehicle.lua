@@ -422,8 +422,8 @@ local function build(t, context)
     if getmetatable(canon) == Fail then raise(context .. canon.message) end
     error(canon, 0)
   end
-  local v, message = C.new(canon)
-  if not v then raise(context .. message) end
+  local v, message, field = C.new(canon) -- field: the one the core's validation refused
+  if not v then util.fail_as("input", field, "%s", context .. message) end
   return v
 end
 

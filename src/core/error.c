@@ -13,8 +13,17 @@ vs_status vs_error_set(vs_error *err, vs_status status, const char *fmt, ...)
         vsnprintf(err->message, sizeof err->message, fmt, ap);
         va_end(ap);
         err->status = status;
+        err->field[0] = '\0';
     }
     return status;
+}
+
+vs_status vs_error_field(vs_error *err, const char *field)
+{
+    if (!err)
+        return VS_ERR_INPUT;
+    snprintf(err->field, sizeof err->field, "%s", field);
+    return err->status;
 }
 
 vs_status vs_error_prefix(vs_error *err, const char *fmt, ...)

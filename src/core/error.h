@@ -21,10 +21,12 @@ typedef enum vs_status {
 } vs_status;
 
 #define VS_ERROR_MSG_MAX 512
+#define VS_ERROR_FIELD_MAX 96
 
 typedef struct vs_error {
     vs_status status;
     char message[VS_ERROR_MSG_MAX];
+    char field[VS_ERROR_FIELD_MAX]; /* the field refused ("axle2.damper"), "" if none */
 } vs_error;
 
 /* Fill err (which may be NULL) with a printf-style message; returns status so
@@ -34,6 +36,9 @@ vs_status vs_error_set(vs_error *err, vs_status status, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+
+/* Name the field an error refers to (vs_error_set clears it); returns err's status. */
+vs_status vs_error_field(vs_error *err, const char *field);
 
 /* Put a context in front of an existing message: "spring of axle 2: " + msg. */
 vs_status vs_error_prefix(vs_error *err, const char *fmt, ...)

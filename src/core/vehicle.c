@@ -77,14 +77,12 @@ static vs_status check_on_vehicle(double value, const char *path, const char *fr
     return s;
 }
 
-/* Field f of axle `axle` / point `point` against its rule. */
-static vs_status check_field(vs_vehicle *v, const vs_field *f, int axle, int point,
-                             vs_error *err)
+/* Field f of axle `axle` / point `point` (its path in `path`) against its rule. */
+static vs_status check_rule(vs_vehicle *v, const vs_field *f, int axle, int point, char *path,
+                            vs_error *err)
 {
-    char path[96];
     const void *at = vs_field_at(v, f, axle, point);
     double x = f->kind == VS_FIELD_REAL ? *(const double *)at : 0;
-    field_path(v, f, axle, point, -1, path, sizeof path);
     switch (f->rule) {
     case VS_RULE_NONE:
         return VS_OK;
@@ -145,6 +143,19 @@ static vs_status check_field(vs_vehicle *v, const vs_field *f, int axle, int poi
     }
     }
     return VS_OK;
+}
+
+/* Field f against its rule; a refusal names the field (the error value's
+ * `field` in Lua): the component for a characteristic, "axle2.damper". */
+static vs_status check_field(vs_vehicle *v, const vs_field *f, int axle, int point,
+                             vs_error *err)
+{
+    char path[96];
+    field_path(v, f, axle, point, -1, path, sizeof path);
+    vs_status s = check_rule(v, f, axle, point, path, err);
+    if (s != VS_OK && err)
+        vs_error_field(err, path);
+    return s;
 }
 
 /* Every row of `scope` for one axle or point, in the table's order. */

@@ -234,7 +234,10 @@ static int vehicle_new(lua_State *L)
     if (read_vehicle(L, 1, &v, &err) != VS_OK) {
         lua_pushnil(L);
         lua_pushstring(L, err.message);
-        return 2;
+        if (!err.field[0])
+            return 2;
+        lua_pushstring(L, err.field);
+        return 3;
     }
     vs_lua_push_vehicle(L, &v);
     return 1;

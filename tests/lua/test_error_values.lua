@@ -43,6 +43,26 @@ value(e, "input", "characteristic")
 T.eq(e.field, "characteristic.x", "characteristic: the field")
 T.eq(e.message, "characteristic.x: expected 6 numbers, got 5", "characteristic: message")
 
+-- the core's vehicle validation names the field it refused (vehicle.c, through the binding)
+local function demo() return dofile(vs.data_dir .. "/vehicles/demo4x4.lua") end
+local t = demo()
+t.axles[1].tyre.initial = 0.01
+e, line = caught(function() vs.vehicle(t) end)
+value(e, "input", "vehicle validation")
+T.eq(e.line, line, "vehicle validation: the user's line")
+T.eq(e.field, "axle1.tyre.initial", "vehicle validation: the field")
+T.eq(e.message, "axle1.tyre.initial = 0.01: the static tyre deflection is a compression, <= 0",
+     "vehicle validation: message")
+t = demo()
+t.axles[2].spacing = -1
+e = caught(function() vs.vehicle(t) end)
+T.eq(e.field, "axle2.spacing", "vehicle validation: an axle's field")
+t = demo()
+t.axles[2].damper = { x = { -0.2, -0.1, -0.05, 0.05, 0.1, 0.2 }, c = { 1, 1, -1, 1, 1, 1 } }
+e = caught(function() vs.vehicle(t) end)
+T.eq(e.field, "axle2.damper", "vehicle validation: a characteristic names its component")
+T.ok(e.message:find("axle2.damper.c3 = -1 is negative", 1, true), "vehicle validation: ... and its slope")
+
 e, line = caught(function() vs.route.named "no_such_road" end)
 value(e, "input", "Lua layer (util.fail)")
 T.eq(e.line, line, "Lua layer: the user's line")
