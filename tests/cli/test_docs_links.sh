@@ -6,9 +6,7 @@
 set -u
 VEHSIM=$1
 root=$(cd "$(dirname "$0")/../.." && pwd)
-passed=0 failed=0
-check() { local what=$1; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $what" >&2; fi; }
+. "$(dirname "$0")/checks.sh"   # check (passed, failed)
 
 out=$("$VEHSIM" "$root/docs/check_links.lua" "$root" 2>&1); rc=$?
 check "docs/check_links.lua passes on the repository" [ $rc -eq 0 ]

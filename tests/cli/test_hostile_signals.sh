@@ -9,8 +9,7 @@ set -u
 VEHSIM=$1
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0 failed=0
-check() { local what=$1; shift; if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $what" >&2; fi; }
+. "$(dirname "$0")/checks.sh"   # check (passed, failed)
 
 cat >"$tmp/one.lua" <<'LUA'
 local v = vs.vehicle.load(vs.data_dir .. "/vehicles/demo4x4.lua")

@@ -16,8 +16,7 @@ src=${VEHSIM_SOURCE_DIR:-$(dirname "$0")/../..}
 study="$src/tests/lua/studies/small_study.lua"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0 failed=0
-check() { local what=$1; shift; if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $what" >&2; fi; }
+. "$(dirname "$0")/checks.sh"   # check (passed, failed)
 same_files() { # same_files DIR: the outputs equal the uninterrupted run's
   cmp -s "$tmp/whole/history.csv" "$1/history.csv" && cmp -s "$tmp/whole/lfopc.grf" "$1/lfopc.grf" &&
     cmp -s "$tmp/whole/lfopc.out" "$1/lfopc.out"

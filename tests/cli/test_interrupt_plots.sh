@@ -10,8 +10,7 @@ src=${VEHSIM_SOURCE_DIR:-$(dirname "$0")/../..}
 study="$src/tests/lua/studies/small_study.lua"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
-passed=0 failed=0
-check() { local what=$1; shift; if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $what" >&2; fi; }
+. "$(dirname "$0")/checks.sh"   # check (passed, failed)
 
 real=$(command -v gnuplot)
 cat >"$tmp/slow_gnuplot" <<SH

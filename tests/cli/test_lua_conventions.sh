@@ -11,13 +11,9 @@ VEHSIM=$(cd "$(dirname "$1")" && pwd)/$(basename "$1")
 LUA=$(command -v lua5.4 || true)
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
+. "$(dirname "$0")/checks.sh"   # check (passed, failed)
 cd "$tmp"
-passed=0 failed=0 skipped=0
-check() { # check "what" command...   (passes when the command succeeds)
-  local what=$1; shift
-  if "$@"; then passed=$((passed + 1)); else failed=$((failed + 1)); echo "FAIL: $what" >&2; fi
-}
-contains() { [[ "$1" == *"$2"* ]] || { echo "  '$1' does not contain '$2'" >&2; return 1; }; }
+skipped=0
 same() { [ "$1" = "$2" ] || { printf '  vehsim: %q\n  lua5.4: %q\n' "$1" "$2" >&2; return 1; }; }
 
 # run both on the same arguments (and stdin from $input); compare stdout, the
