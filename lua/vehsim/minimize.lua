@@ -85,7 +85,9 @@ function M.minimize(spec)
   if type(spec) ~= "table" then
     fail("vs.minimize: expected a table { f =, x0 =, ... }, got %s", type(spec))
   end
-  return setmetatable(core.optim.minimize(spec), Result)
+  local r = core.optim.minimize(spec)
+  if spec.check then return r end -- true: the checks alone passed
+  return setmetatable(r, Result)
 end
 
 return setmetatable(M, { __call = function(_, spec) return M.minimize(spec) end })

@@ -124,4 +124,15 @@ T.raises(function() vs.minimize { f = f, x0 = { 1 }, start = { 1 } } end, "unkno
 T.raises(function() vs.minimize { f = f, x0 = { 1 }, options = { delta = -1 } } end, "delta = -1", "bad delta")
 T.raises(function() vs.minimize(3) end, "expected a table", "not a table")
 
+-- check = true: the checks alone, the function never called
+local calls = 0
+local counted = function(x) calls = calls + 1; return x[1] ^ 2 end
+T.eq(vs.minimize { f = counted, x0 = { 1 }, lower = { 0 }, upper = { 2 }, check = true }, true, "check = true returns true")
+T.eq(calls, 0, "check = true evaluates nothing")
+T.raises(function() vs.minimize { f = counted, x0 = { 1 }, check = true, options = { max_steps = 1e300 } } end,
+         "max_steps", "check = true refuses an option out of range")
+T.raises(function() vs.minimize { f = counted, x0 = { 3 }, upper = { 2 }, check = true } end,
+         "outside", "check = true refuses x0 outside the bounds")
+T.eq(calls, 0, "nor when it refuses")
+
 T.done()

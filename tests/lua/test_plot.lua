@@ -7,13 +7,7 @@ local plot = vs.plot
 
 local dir = T.outdir("plot")
 
-local function read(path)
-  local f = io.open(path, "rb")
-  if not f then return nil end
-  local s = f:read("a")
-  f:close()
-  return s
-end
+local read = T.read
 
 -- Start from an empty scratch directory so leftovers of earlier runs do not count.
 for name in lfs.dir(dir) do
