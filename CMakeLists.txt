@@ -72,6 +72,36 @@ target_include_directories(vehsim PRIVATE ${PROJECT_BINARY_DIR} ${READLINE_INCLU
 target_link_libraries(vehsim PRIVATE vehsim_lua ${LFS_LIBRARY} ${READLINE_LIBRARY})
 set_target_properties(vehsim PROPERTIES ENABLE_EXPORTS ON)
 
+# ---- MPI: studies distributed over the ranks of a job (issue 16) -------------
+# VEHSIM_MPI=AUTO (default) builds with MPI when FindMPI finds it, ON requires
+# it, OFF never. Only the executable links it: src/mpi/ is the transport
+# (mpi_link.c over MPI, or mpi_link_none.c: one process) and its Lua binding;
+# the core, the libraries and the stock-Lua module vehsim.so stay MPI-free.
+set(VEHSIM_MPI AUTO CACHE STRING "Build with MPI: ON, OFF or AUTO (when found)")
+set_property(CACHE VEHSIM_MPI PROPERTY STRINGS ON OFF AUTO)
+set(VEHSIM_WITH_MPI OFF)
+if(NOT VEHSIM_MPI STREQUAL "OFF")
+  if(VEHSIM_MPI STREQUAL "ON")
+    find_package(MPI REQUIRED COMPONENTS C)
+  else()
+    find_package(MPI QUIET COMPONENTS C)
+  endif()
+  if(MPI_C_FOUND)
+    set(VEHSIM_WITH_MPI ON)
+  endif()
+endif()
+if(VEHSIM_WITH_MPI)
+  add_library(vehsim_mpi STATIC src/mpi/l_mpi.c src/mpi/mpi_link.c)
+  target_link_libraries(vehsim_mpi PUBLIC MPI::MPI_C PkgConfig::LUA)
+  message(STATUS "vehsim: MPI ${MPI_C_VERSION} (mpirun: ${MPIEXEC_EXECUTABLE})")
+else()
+  add_library(vehsim_mpi STATIC src/mpi/l_mpi.c src/mpi/mpi_link_none.c)
+  target_link_libraries(vehsim_mpi PUBLIC PkgConfig::LUA)
+  message(STATUS "vehsim: without MPI (one process)")
+endif()
+target_include_directories(vehsim_mpi PUBLIC ${PROJECT_SOURCE_DIR}/src/mpi)
+target_link_libraries(vehsim PRIVATE vehsim_mpi)
+
 install(TARGETS vehsim RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})
 install(DIRECTORY lua/vehsim DESTINATION ${VEHSIM_LUA_INSTALL_DIR})
 install(DIRECTORY vehicles routes scripts data DESTINATION ${CMAKE_INSTALL_DATADIR}/vehsim)
@@ -108,6 +138,9 @@ if(BUILD_TESTING)
   file(GLOB VEHSIM_SHELL_TESTS CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/tests/cli/test_*.sh)
   foreach(src ${VEHSIM_SHELL_TESTS})
     get_filename_component(name ${src} NAME_WE)
+    if(name MATCHES "^test_mpi" AND NOT VEHSIM_WITH_MPI)
+      continue()  # the MPI tests need mpirun and a vehsim built with MPI
+    endif()
     add_test(NAME cli.${name} COMMAND bash ${src} $<TARGET_FILE:vehsim>
              WORKING_DIRECTORY ${PROJECT_BINARY_DIR})
     set_tests_properties(cli.${name} PROPERTIES LABELS "cli"

@@ -33,10 +33,12 @@
 #include <lua.h>
 #include <lualib.h>
 
+#include "mpi_link.h"
 #include "vehsim_config.h"
 #include "vs_lua.h"
 
 int luaopen_lfs(lua_State *L); /* LuaFileSystem (Debian lua-filesystem) */
+int luaopen_vehsim_mpi_link(lua_State *L); /* src/mpi/l_mpi.c */
 
 /* lua.c's names, which no header exports */
 #define INIT_VAR "LUA_INIT"
@@ -167,10 +169,15 @@ static int protected_call(lua_State *L, int nargs, int nresults)
     return status;
 }
 
+/* The last error printed: under MPI a worker rank's stderr is silenced and
+ * this text goes to rank 0 instead (vs_mpi_finish). */
+static char last_error[2048];
+
 static int report(lua_State *L, int status)
 {
     if (status != LUA_OK) {
         const char *msg = lua_tostring(L, -1); /* the message handler's string */
+        snprintf(last_error, sizeof last_error, "%s", msg ? msg : "(error without a message)");
         fprintf(stderr, "%s\n", msg ? msg : "(error without a message)");
         fflush(stderr);
         lua_pop(L, 1);
@@ -606,6 +613,8 @@ static int setup_state(lua_State *L)
     lua_setfield(L, -2, "lfs");
     lua_pushcfunction(L, luaopen_vehsim_core);
     lua_setfield(L, -2, "vehsim.core");
+    lua_pushcfunction(L, luaopen_vehsim_mpi_link); /* vs.mpi (lua/vehsim/distribute.lua) */
+    lua_setfield(L, -2, "vehsim.mpi_link");
     lua_pop(L, 1);
 
     char dir[PATH_MAX];
@@ -765,13 +774,22 @@ int main(int argc, char **argv)
     }
     if (o.lua_path)
         return print_lua_path();
-    if (o.version)
+    /* Under mpirun/srun every rank runs the script (SPMD); MPI starts here
+     * with MPI_THREAD_FUNNELED (only this thread communicates; the worker
+     * pool's threads only simulate) and ends in vs_mpi_finish below. A plain
+     * run never touches MPI (src/mpi/mpi_link.h). */
+    char mpi_why[256];
+    if (vs_mpi_start(&argc, &argv, mpi_why, sizeof mpi_why) != 0) {
+        fprintf(stderr, "%s: MPI: %s\n", progname, mpi_why);
+        return 1;
+    }
+    if (o.version && vs_mpi_rank() == 0)
         printf("vehsim %s (%s)\n", VEHSIM_VERSION, LUA_RELEASE);
 
     lua_State *L = luaL_newstate();
     if (!L) {
         fprintf(stderr, "%s: cannot create the Lua state (out of memory)\n", progname);
-        return 1;
+        return vs_mpi_finish("cannot create the Lua state (out of memory)", 1);
     }
     signal(SIGINT, on_sigint);
     signal(SIGTERM, on_sigterm);
@@ -790,5 +808,6 @@ int main(int argc, char **argv)
     if (ok && (o.prompt || (!o.script && !o.code && !o.version)))
         run_prompt(L, o.version);
     lua_close(L);
-    return ok ? 0 : got_sigint || vs_lua_saw_sigint() ? 128 + SIGINT : 1;
+    int status = ok ? 0 : got_sigint || vs_lua_saw_sigint() ? 128 + SIGINT : 1;
+    return vs_mpi_finish(ok ? NULL : last_error, status);
 }

@@ -127,5 +127,6 @@ vs.linearise, vs.modes, vs.frf, vs.ride_spectrum = linear.linearise, linear.mode
 local study = require "vehsim.study"
 vs.optimise, vs.optimize = study.optimise, study.optimise -- suspension studies over scenarios
 vs.sweep, vs.multistart = study.sweep, study.multistart   -- design-space maps, several starts
+vs.mpi = require("vehsim.distribute").public -- rank, size, host, available (docs/cluster.md)
 
 return vs

@@ -50,6 +50,7 @@ local interrupt = require "vehsim.interrupt"
 local legacy = require "vehsim.legacy"
 local minimize = require "vehsim.minimize"
 local constraint = require "vehsim.constraint"
+local distribute = require "vehsim.distribute" -- the points over MPI ranks (vs.mpi)
 local simulation = require "vehsim.simulation"
 local spectral = require "vehsim.linear_study" -- spectral scenarios (no simulation)
 local util = require "vehsim.util"
@@ -265,10 +266,9 @@ local function vehicle_at(ctx, x)
   return w
 end
 
--- Evaluate design points: every point's scenarios simulated in one parallel
--- batch, then the objective and constraints (Lua, on the finished runs).
--- Returns { { f =, g = {...}, terms = criteria terms or nil }, ... }.
-function M.evaluate(ctx, points)
+-- Evaluate design points here: every point's scenarios simulated in one
+-- parallel batch, then the objective and constraints (Lua, on the finished runs).
+local function evaluate_here(ctx, points)
   local jobs, scenarios = {}, ctx.scenarios
   for _, x in ipairs(points) do
     local w = vehicle_at(ctx, x)
@@ -300,6 +300,20 @@ function M.evaluate(ctx, points)
     results[t] = { f = F, g = g, terms = terms }
   end
   return results
+end
+
+-- Evaluate design points, here or (under MPI, ctx.pool) a point at a time on
+-- every rank (vehsim.distribute), the results in point order either way.
+-- Returns { { f =, g = {...}, terms = criteria terms or nil }, ... }.
+function M.evaluate(ctx, points)
+  if not ctx.pool then return evaluate_here(ctx, points) end
+  return ctx.pool:map(points, function(x) return evaluate_here(ctx, { x })[1] end)
+end
+
+-- A rank other than 0 in a study: it evaluates the points rank 0 hands it
+-- and returns rank 0's answer (vehsim.distribute).
+local function serve(label, ctx)
+  return distribute.serve(label, function(x) return evaluate_here(ctx, { x })[1] end)
 end
 
 -- ---- the checkpoint's files ---------------------------------------------------------------
@@ -512,6 +526,7 @@ local function start_manifest(plan, ck)
     vehsim = core.version, script = arg and arg[0] or "(interactive)", arguments = arg and { table.unpack(arg) } or {},
     vehicle = { name = plan.vehicle.name, hash = identity.vehicle_hash(plan.vehicle) }, variables = var_desc,
     scenarios = scen_desc, method = plan.method, options = plan.opts, workers = simulation.workers(), status = "running",
+    mpi = distribute.manifest(plan.ctx.pool), -- ranks, threads per rank, host names
     started = os.date("!%Y-%m-%dT%H:%M:%SZ", started), resumed = ck.resumed and #ck.rows or nil,
     probe = ck.probe_seconds and { x = ck.rows[1].x, seconds = ck.probe_seconds } or nil,
   }
@@ -645,15 +660,35 @@ local function write_results(plan, ck, cache, manifest, count, result)
   return best
 end
 
+-- The answer of vs.optimise as data (rank 0 sends it to every rank) and
+-- back (on the ranks that served the study).
+local function pack_best(best)
+  return { x = best.x, f = best.f, baseline_f = best.baseline_f, vehicle = best.vehicle:table(),
+           history = best.history, simulations = best.simulations, evaluations = best.evaluations,
+           result = best.result, output = best.output }
+end
+
+local function unpack_best(plan, data)
+  data.vehicle = vehicle(data.vehicle)
+  data.variables, data.scenarios = plan.vars, plan.scenarios
+  data.objective, data.constraints = plan.objective, plan.constraints
+  setmetatable(data.result, minimize.Result)
+  return setmetatable(data, M.Best)
+end
+
 function M.optimise(study)
   local plan = check_study(study)
-  local ck <close>, cache = open_output(study, plan)
-  local manifest = start_manifest(plan, ck)
-  ck:write_manifest(manifest)
-  ck:start()
-  local count = { simulations = 0, evaluations = #ck.lines, cached_hits = 0 }
-  local result = run_optimiser(plan, ck, cache, manifest, count)
-  return write_results(plan, ck, cache, manifest, count, result)
+  if not distribute.root then return unpack_best(plan, serve("optimise", plan.ctx)) end
+  plan.ctx.pool = distribute.begin("optimise")
+  return distribute.drive(plan.ctx.pool, function()
+    local ck <close>, cache = open_output(study, plan)
+    local manifest = start_manifest(plan, ck)
+    ck:write_manifest(manifest)
+    ck:start()
+    local count = { simulations = 0, evaluations = #ck.lines, cached_hits = 0 }
+    local result = run_optimiser(plan, ck, cache, manifest, count)
+    return write_results(plan, ck, cache, manifest, count, result)
+  end, pack_best)
 end
 
 -- ---- after the optimisation: plots and comparisons -----------------------------------------
@@ -972,21 +1007,37 @@ local function sweep_result(spec, plan, done, ones, evaluated, csv_path)
   return result
 end
 
+-- The sweep's answer as data for the other ranks (its variables are theirs).
+local function pack_sweep(result)
+  local data = {}
+  for k, v in pairs(result) do if k ~= "variables" then data[k] = v end end
+  return data
+end
+
 function M.sweep(spec)
   local plan = check_sweep(spec)
-  local ck <close>, done = open_sweep(spec, plan)
-  local manifest = { vehsim = core.version, script = arg and arg[0] or "(interactive)", axes = plan.axes,
-                     status = "running", started = os.date("!%Y-%m-%dT%H:%M:%SZ"),
-                     resumed = ck.resumed and #ck.rows or nil }
-  ck:write_manifest(manifest)
-  ck:start()
-  local ones = {}
-  for k = 1, #plan.vars do ones[k] = 1 end
-  local evaluated = evaluate_grid(spec, plan, ck, done, manifest, ones)
-  ck:close_files()
-  manifest.status, manifest.finished = "finished", os.date("!%Y-%m-%dT%H:%M:%SZ")
-  ck:write_manifest(manifest)
-  return sweep_result(spec, plan, done, ones, evaluated, ck.table_path)
+  if not distribute.root then
+    local data = serve("sweep", plan.ctx)
+    data.variables = plan.vars
+    return data
+  end
+  plan.ctx.pool = distribute.begin("sweep")
+  return distribute.drive(plan.ctx.pool, function()
+    local ck <close>, done = open_sweep(spec, plan)
+    local manifest = { vehsim = core.version, script = arg and arg[0] or "(interactive)", axes = plan.axes,
+                       status = "running", started = os.date("!%Y-%m-%dT%H:%M:%SZ"),
+                       resumed = ck.resumed and #ck.rows or nil,
+                       mpi = distribute.manifest(plan.ctx.pool) } -- ranks, threads per rank, host names
+    ck:write_manifest(manifest)
+    ck:start()
+    local ones = {}
+    for k = 1, #plan.vars do ones[k] = 1 end
+    local evaluated = evaluate_grid(spec, plan, ck, done, manifest, ones)
+    ck:close_files()
+    manifest.status, manifest.finished = "finished", os.date("!%Y-%m-%dT%H:%M:%SZ")
+    ck:write_manifest(manifest)
+    return sweep_result(spec, plan, done, ones, evaluated, ck.table_path)
+  end, pack_sweep)
 end
 
 -- vs.multistart{ <an optimise study>, starts = { {x...}, ... } | count = n, seed = 1 }:
@@ -1022,7 +1073,8 @@ function M.multistart(spec)
   if type(out) ~= "string" or out == "" then fail("multistart: output must be a directory path") end
   -- one multistart per directory; each start_<k> is an optimisation with its own
   -- checkpoint, identity and lock (its start is part of its identity)
-  local lock <close> = checkpoint.lock(out, "multistart")
+  -- (rank 0's: under MPI the other ranks serve each start's points, vehsim.distribute)
+  local lock <close> = distribute.root and checkpoint.lock(out, "multistart") or nil
   for s, x0 in ipairs(starts) do
     local study = {}
     for k, val in pairs(base) do study[k] = val end

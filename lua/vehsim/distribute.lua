@@ -1,0 +1,253 @@
+-- vehsim.distribute — a study's design points over the ranks of an MPI job (issue 16).
+--
+-- Under `mpirun -n N vehsim study.lua` every rank runs the script (SPMD): every
+-- rank builds the same vehicles, routes, objectives and constraints. In a
+-- study (vs.optimise, vs.sweep, vs.multistart's optimisations) rank 0 drives
+-- (the optimiser, the grid, the checkpoint, every file, every line printed);
+-- ranks 1..N-1 serve: they receive a point X, evaluate it whole (all its
+-- scenarios' simulations on their own threads, then the Lua objective and
+-- constraints) and send back only numbers (F, g, the criteria terms). At the
+-- end rank 0 sends its answer to every rank, so the script goes on alike.
+--
+--   local pool = distribute.begin(label)      rank 0: nil for one process; waits for
+--                                             every rank to reach the study
+--   pool:map(points, evaluate) -> results     in point order (a dynamic queue)
+--   distribute.drive(pool, fn, pack)          rank 0: fn(), then pack(result) to every
+--                                             rank; on an error every rank stops with it
+--   distribute.serve(label, evaluate) -> data ranks 1..N-1: points until rank 0's answer
+--   distribute.public                         vs.mpi: rank, size, host, available
+--
+-- The queue: a point to each idle rank; the next point to whichever answers
+-- first (a sector-tyre scenario or a higher speed costs more), and rank 0
+-- evaluates one itself while every other rank is busy. Results are kept by
+-- the point's index, so what rank 0 writes is in point order whatever the
+-- order of arrival: the files are byte-identical to one process.
+--
+-- Faults: a Lua error on a rank comes back as its message (the user's
+-- file:line), rank 0 waits for the points still out, tells every rank to
+-- stop and raises "rank K (host): file:line: message"; a rank whose script
+-- ended (its BYE, src/mpi/mpi_link.c) while rank 0 waits for it stops the
+-- study the same way. A rank killed outright ends the whole job: mpirun
+-- says which (docs/cluster.md).
+--
+-- Messages are Lua data with every float in hex (%a): exact, and read back
+-- by load() in an empty environment (they come from the job's own ranks).
+local core = require "vehsim.core"
+local util = require "vehsim.util"
+
+local have_link, link = pcall(require, "vehsim.mpi_link") -- the vehsim program's (src/mpi)
+if not have_link then link = nil end
+
+local M = {}
+
+local TAG = { ready = 1, point = 2, result = 3, failed = 4, done = 5, stop = 8, bye = 9 }
+
+M.rank = link and link.rank() or 0
+M.size = link and link.size() or 1
+M.root = M.rank == 0
+M.public = { rank = M.rank, size = M.size, available = link ~= nil and link.available(),
+             host = link and link.host() or "localhost" }
+
+-- Whether rank 0 evaluates points itself while every other rank is busy (on
+-- by default: measured in bench/bench_mpi.sh, docs/cluster.md).
+M.root_works = os.getenv "VEHSIM_MPI_ROOT_WORKS" ~= "0"
+
+-- ---- messages ---------------------------------------------------------------------
+
+local function encode(v, out)
+  local t = type(v)
+  if t == "number" then
+    if math.type(v) == "integer" then out[#out + 1] = string.format("%d", v)
+    elseif v ~= v then out[#out + 1] = "(0/0)"
+    elseif v == math.huge then out[#out + 1] = "(1/0)"
+    elseif v == -math.huge then out[#out + 1] = "(-1/0)"
+    else out[#out + 1] = string.format("%a", v) end
+  elseif t == "string" then out[#out + 1] = string.format("%q", v)
+  elseif t == "boolean" then out[#out + 1] = tostring(v)
+  elseif t == "table" then
+    out[#out + 1] = "{"
+    for k, x in pairs(v) do
+      if type(x) ~= "function" and type(x) ~= "userdata" then
+        out[#out + 1] = "["
+        encode(k, out)
+        out[#out + 1] = "]="
+        encode(x, out)
+        out[#out + 1] = ","
+      end
+    end
+    out[#out + 1] = "}"
+  else
+    util.fail("mpi: cannot send a %s", t)
+  end
+  return out
+end
+
+function M.encode(v) return "return " .. table.concat(encode(v, {})) end
+
+function M.decode(bytes, from)
+  local chunk, err = load(bytes, "=(message from rank " .. tostring(from) .. ")", "t", {})
+  if not chunk then util.fail("mpi: unreadable message from rank %s: %s", tostring(from), err) end
+  return chunk()
+end
+
+local function send(dest, tag, value) link.send(dest, tag, M.encode(value)) end
+
+-- ---- the study's sequence: every rank must run the same studies -----------------------
+
+local studies = 0
+
+-- The error a rank raises when rank 0 stopped the study: the same text (and
+-- class) as rank 0's, printed there only (link.set_quiet).
+local function stopped(msg)
+  link.set_quiet(true)
+  if msg.class then error(setmetatable({ class = msg.class, message = msg.message }, core.error_metatable), 0) end
+  error(msg.message, 0)
+end
+
+-- ---- ranks 1..N-1 -------------------------------------------------------------------
+
+function M.serve(label, evaluate)
+  studies = studies + 1
+  send(0, TAG.ready, { study = studies, label = label, host = M.public.host,
+                       threads = package.loaded["vehsim.simulation"].workers() })
+  while true do
+    local from, tag, bytes = link.recv(0)
+    local msg = M.decode(bytes, from)
+    if tag == TAG.point then
+      local ok, res = pcall(evaluate, msg.x)
+      if ok then
+        send(0, TAG.result, { id = msg.id, f = res.f, g = res.g, terms = res.terms })
+      else
+        send(0, TAG.failed, { id = msg.id, message = tostring(res), class = util.class(res) })
+      end
+    elseif tag == TAG.done then
+      return msg.result
+    elseif tag == TAG.stop then
+      stopped(msg)
+    else
+      util.fail("%s: rank %d: unexpected message (tag %d) from rank 0", label, M.rank, tag)
+    end
+  end
+end
+
+-- ---- rank 0 ----------------------------------------------------------------------------
+
+local Pool = {}
+Pool.__index = Pool
+
+local function rank_name(pool, r)
+  return string.format("rank %d (%s)", r, pool.hosts[r + 1] or "?")
+end
+
+-- A rank that ended its script while rank 0 waits for it.
+local function ended(pool, r, text)
+  pool.gone = pool.gone or {}
+  pool.gone[r] = true
+  local why = text ~= "" and text ~= "quiet" and ": " .. text or " without this study"
+  return string.format("%s: %s ended its script%s (every rank must run the same studies)", pool.label,
+                       rank_name(pool, r), why)
+end
+
+-- Every rank reaches the study: its sequence number, host and threads.
+function M.begin(label)
+  if M.size == 1 or not link then return nil end
+  studies = studies + 1
+  local pool = setmetatable({ label = label, hosts = { M.public.host },
+                              threads = { package.loaded["vehsim.simulation"].workers() },
+                              sent = 0, bytes_out = 0, bytes_in = 0 }, Pool)
+  local waiting = M.size - 1
+  while waiting > 0 do
+    local from, tag, bytes = link.recv(-1)
+    if tag == TAG.bye then util.fail("%s", ended(pool, from, bytes)) end
+    local msg = M.decode(bytes, from)
+    if tag ~= TAG.ready or msg.study ~= studies then
+      util.fail("%s: rank %d is at another study (its study %s, %s; rank 0's study %d): every rank must " ..
+                "run the same studies in the same order", label, from, tostring(msg.study),
+                tostring(msg.label), studies)
+    end
+    pool.hosts[from + 1], pool.threads[from + 1] = msg.host, msg.threads
+    waiting = waiting - 1
+  end
+  pool.manifest = { ranks = M.size, threads = pool.threads, hosts = pool.hosts }
+  return pool
+end
+
+-- The manifest's record of where a study ran (one process: rank 0 alone).
+function M.manifest(pool)
+  if pool then return pool.manifest end
+  return { ranks = 1, threads = { package.loaded["vehsim.simulation"].workers() }, hosts = { M.public.host } }
+end
+
+-- Evaluate points on every rank: results[i] for points[i].
+function Pool:map(points, evaluate)
+  local results, idle, out, next_i = {}, {}, 0, 1
+  for r = M.size - 1, 1, -1 do idle[#idle + 1] = r end
+  local failure
+  local function hand_out()
+    while next_i <= #points and #idle > 0 and not failure do
+      local r = table.remove(idle)
+      local bytes = M.encode { id = next_i, x = points[next_i] }
+      link.send(r, TAG.point, bytes)
+      self.sent, self.bytes_out = self.sent + 1, self.bytes_out + #bytes
+      next_i, out = next_i + 1, out + 1
+    end
+  end
+  local function take(from, tag, bytes)
+    self.bytes_in = self.bytes_in + #bytes
+    if tag == TAG.bye then
+      failure = failure or ended(self, from, bytes)
+      return
+    end
+    local msg = M.decode(bytes, from)
+    out = out - 1
+    if tag == TAG.result then
+      results[msg.id] = { f = msg.f, g = msg.g or {}, terms = msg.terms }
+      idle[#idle + 1] = from
+    elseif tag == TAG.failed then
+      failure = failure or { class = msg.class, message = rank_name(self, from) .. ": " .. msg.message }
+    end
+  end
+  while (next_i <= #points and not failure) or out > 0 do
+    hand_out()
+    if M.root_works and next_i <= #points and #idle == 0 and not failure then
+      local i = next_i
+      next_i = i + 1
+      local ok, res = pcall(evaluate, points[i]) -- rank 0's share, while the others work
+      if ok then results[i] = res else failure = { class = util.class(res), message = tostring(res), raw = res } end
+      while true do -- whatever arrived meanwhile, without waiting
+        local from, tag, bytes = link.recv(-1, 0)
+        if not from then break end
+        take(from, tag, bytes)
+      end
+    elseif out > 0 then
+      take(link.recv(-1))
+    end
+  end
+  if failure then
+    if type(failure) == "string" then util.fail("%s", failure) end
+    if failure.raw then error(failure.raw, 0) end -- rank 0's own, as one process raises it
+    -- "rank K (host): file:line: message", of the class it had there
+    if failure.class then error(setmetatable({ class = failure.class, message = failure.message }, core.error_metatable), 0) end
+    error(failure.message, 0)
+  end
+  return results
+end
+
+-- Rank 0's study: fn() and then its answer, pack(result), to every rank; if
+-- fn fails, every rank stops with the same error.
+function M.drive(pool, fn, pack)
+  if not pool then return fn() end
+  local ok, result = pcall(fn)
+  if not ok then
+    local msg = { kind = "stop", message = tostring(result), class = util.class(result) }
+    for r = 1, M.size - 1 do
+      if not (pool.gone and pool.gone[r]) then send(r, TAG.stop, msg) end
+    end
+    error(result, 0)
+  end
+  local data = pack(result)
+  for r = 1, M.size - 1 do send(r, TAG.done, { result = data }) end
+  return result
+end
+
+return M
