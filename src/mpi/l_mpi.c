@@ -12,6 +12,7 @@
 #include <lua.h>
 
 #include "mpi_link.h"
+#include "vs_lua.h"
 
 static int l_rank(lua_State *L) { lua_pushinteger(L, vs_mpi_rank()); return 1; }
 static int l_size(lua_State *L) { lua_pushinteger(L, vs_mpi_size()); return 1; }
@@ -39,7 +40,16 @@ static int l_recv(lua_State *L)
     char *bytes = NULL;
     size_t len = 0;
     char why[256];
+    /* Ctrl-C, or mpirun's SIGTERM when another rank died, while waiting: an
+     * interruption, so that rank 0 leaves the checkpoint and its manifest
+     * saying "interrupted" within mpirun's 1 s before SIGKILL */
+    vs_lua_watch_signals();
     int got = vs_mpi_recv(source, timeout, &from, &tag, &bytes, &len, why, sizeof why);
+    if (vs_lua_unwatch_signals() || got == -2) {
+        free(bytes);
+        return vs_lua_error_as(L, "interrupted", NULL, "mpi: waiting for %s: interrupted",
+                               source < 0 ? "the other ranks" : "rank 0");
+    }
     if (got < 0)
         return luaL_error(L, "mpi: receive: %s", why);
     if (got == 0)

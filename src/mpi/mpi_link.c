@@ -8,6 +8,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "interrupt.h" /* src/core: the stop request of Ctrl-C and SIGTERM */
 #include "mpi_link.h"
 
 static int started;      /* MPI_Init_thread was called here */
@@ -142,6 +143,10 @@ int vs_mpi_recv(int source, double timeout, int *from, int *tag, char **bytes, s
         }
         if (flag)
             break;
+        if (vs_interrupt_pending()) { /* SIGTERM from mpirun (a rank died), or Ctrl-C */
+            snprintf(why, why_size, "interrupted");
+            return -2;
+        }
         if (timeout >= 0 && MPI_Wtime() - t0 > timeout)
             return 0;
         nap(sleep_ns);

@@ -34,7 +34,8 @@ int vs_mpi_send(int dest, int tag, const char *bytes, size_t len, char *why, siz
 /* Wait for the next message from `source` (-1: any rank), polling with a
  * short sleep so that a waiting rank leaves its core to the simulations.
  * timeout < 0: wait for ever. Returns 1 and the message (*bytes malloc'd,
- * the caller frees it), 0 on timeout, -1 with why on failure. A BYE from a
+ * the caller frees it), 0 on timeout, -1 with why on failure, -2 when the
+ * core's stop request (interrupt.h: Ctrl-C, SIGTERM) came while waiting. A BYE from a
  * rank is noted (vs_mpi_said_bye) before it is returned. */
 int vs_mpi_recv(int source, double timeout, int *from, int *tag, char **bytes, size_t *len,
                 char *why, size_t why_size);
