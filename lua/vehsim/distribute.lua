@@ -135,6 +135,10 @@ end
 local Pool = {}
 Pool.__index = Pool
 
+-- What rank 0 sent and received over the job (bench/bench_mpi.sh): points
+-- handed out, bytes of their messages and of the answers.
+M.stats = { points = 0, bytes_out = 0, bytes_in = 0 }
+
 local function rank_name(pool, r)
   return string.format("rank %d (%s)", r, pool.hosts[r + 1] or "?")
 end
@@ -153,8 +157,7 @@ function M.begin(label)
   if M.size == 1 or not link then return nil end
   studies = studies + 1
   local pool = setmetatable({ label = label, hosts = { M.public.host },
-                              threads = { package.loaded["vehsim.simulation"].workers() },
-                              sent = 0, bytes_out = 0, bytes_in = 0 }, Pool)
+                              threads = { package.loaded["vehsim.simulation"].workers() } }, Pool)
   local waiting = M.size - 1
   while waiting > 0 do
     local from, tag, bytes = link.recv(-1)
@@ -188,12 +191,12 @@ function Pool:map(points, evaluate)
       local r = table.remove(idle)
       local bytes = M.encode { id = next_i, x = points[next_i] }
       link.send(r, TAG.point, bytes)
-      self.sent, self.bytes_out = self.sent + 1, self.bytes_out + #bytes
+      M.stats.points, M.stats.bytes_out = M.stats.points + 1, M.stats.bytes_out + #bytes
       next_i, out = next_i + 1, out + 1
     end
   end
   local function take(from, tag, bytes)
-    self.bytes_in = self.bytes_in + #bytes
+    M.stats.bytes_in = M.stats.bytes_in + #bytes
     if tag == TAG.bye then
       failure = failure or ended(self, from, bytes)
       return
