@@ -33,6 +33,7 @@
 -- Messages are Lua data with every float in hex (%a): exact, and read back
 -- by load() in an empty environment (they come from the job's own ranks).
 local core = require "vehsim.core"
+local simulation = require "vehsim.simulation" -- the rank's threads (for the manifest)
 local util = require "vehsim.util"
 
 local have_link, link = pcall(require, "vehsim.mpi_link") -- the vehsim program's (src/mpi)
@@ -109,7 +110,7 @@ end
 function M.serve(label, evaluate)
   studies = studies + 1
   send(0, TAG.ready, { study = studies, label = label, host = M.public.host,
-                       threads = package.loaded["vehsim.simulation"].workers() })
+                       threads = simulation.workers() })
   while true do
     local from, tag, bytes = link.recv(0)
     local msg = M.decode(bytes, from)
@@ -157,7 +158,7 @@ function M.begin(label)
   if M.size == 1 or not link then return nil end
   studies = studies + 1
   local pool = setmetatable({ label = label, hosts = { M.public.host },
-                              threads = { package.loaded["vehsim.simulation"].workers() } }, Pool)
+                              threads = { simulation.workers() } }, Pool)
   local waiting = M.size - 1
   while waiting > 0 do
     local from, tag, bytes = link.recv(-1)
@@ -178,7 +179,7 @@ end
 -- The manifest's record of where a study ran (one process: rank 0 alone).
 function M.manifest(pool)
   if pool then return pool.manifest end
-  return { ranks = 1, threads = { package.loaded["vehsim.simulation"].workers() }, hosts = { M.public.host } }
+  return { ranks = 1, threads = { simulation.workers() }, hosts = { M.public.host } }
 end
 
 -- Evaluate points on every rank: results[i] for points[i].

@@ -136,10 +136,15 @@ int vs_mpi_recv(int source, double timeout, int *from, int *tag, char **bytes, s
     MPI_Status st;
     for (;;) {
         int flag = 0;
-        int code = MPI_Iprobe(src, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
-        if (code != MPI_SUCCESS) {
-            error_text(code, why, why_size);
-            return -1;
+        /* a few probes a wake-up: Open MPI moves a message of 0.5-4 kB (the
+         * shared-memory FIFO, not the fast box) in several progress calls,
+         * and with one probe a nap its answer took 3-6 ms instead of 0.3 */
+        for (int k = 0; k < 8 && !flag; k++) {
+            int code = MPI_Iprobe(src, MPI_ANY_TAG, MPI_COMM_WORLD, &flag, &st);
+            if (code != MPI_SUCCESS) {
+                error_text(code, why, why_size);
+                return -1;
+            }
         }
         if (flag)
             break;
