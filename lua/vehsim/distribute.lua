@@ -184,7 +184,7 @@ end
 
 -- Evaluate points on every rank: results[i] for points[i].
 function Pool:map(points, evaluate)
-  local results, idle, out, next_i = {}, {}, 0, 1
+  local results, idle, out, next_i, busy = {}, {}, 0, 1, {}
   for r = M.size - 1, 1, -1 do idle[#idle + 1] = r end
   local failure
   local function hand_out()
@@ -193,17 +193,20 @@ function Pool:map(points, evaluate)
       local bytes = M.encode { id = next_i, x = points[next_i] }
       link.send(r, TAG.point, bytes)
       M.stats.points, M.stats.bytes_out = M.stats.points + 1, M.stats.bytes_out + #bytes
+      busy[r] = true
       next_i, out = next_i + 1, out + 1
     end
   end
   local function take(from, tag, bytes)
     M.stats.bytes_in = M.stats.bytes_in + #bytes
-    if tag == TAG.bye then
+    if tag == TAG.bye then -- its script ended: no answer will come from it
       failure = failure or ended(self, from, bytes)
+      if busy[from] then busy[from], out = nil, out - 1 end
+      for k = #idle, 1, -1 do if idle[k] == from then table.remove(idle, k) end end
       return
     end
     local msg = M.decode(bytes, from)
-    out = out - 1
+    busy[from], out = nil, out - 1
     if tag == TAG.result then
       results[msg.id] = { f = msg.f, g = msg.g or {}, terms = msg.terms }
       idle[#idle + 1] = from

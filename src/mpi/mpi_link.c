@@ -57,6 +57,15 @@ static void silence_workers(void)
         return; /* the old streams stay: louder, not wrong */
 }
 
+/* A script that ends with os.exit() leaves main() without vs_mpi_finish:
+ * the rank still says BYE and finalises, or Open MPI would end the job as
+ * "exited without calling MPI_Finalize". */
+static void finish_at_exit(void)
+{
+    if (started)
+        vs_mpi_finish(NULL, 0);
+}
+
 int vs_mpi_start(int *argc, char ***argv, char *why, size_t why_size)
 {
     if (!launched())
@@ -84,6 +93,7 @@ int vs_mpi_start(int *argc, char ***argv, char *why, size_t why_size)
         return -1;
     }
     silence_workers();
+    atexit(finish_at_exit);
     return 0;
 }
 
@@ -224,6 +234,7 @@ int vs_mpi_finish(const char *message, int status)
         MPI_Send(text, (int)strlen(text), MPI_BYTE, 0, VS_MPI_TAG_BYE, MPI_COMM_WORLD);
     }
     MPI_Finalize();
+    started = 0;
     for (int r = 0; r < size; r++)
         free(bye[r]);
     free(bye);
