@@ -85,6 +85,10 @@ static void print_usage(FILE *out)
             "  VEHSIM_WORKERS=N    threads for simulations in parallel (default: one per CPU)\n"
             "  VEHSIM_GNUPLOT=PATH the gnuplot program used for plots (default: gnuplot)\n"
             "  VEHSIM_DATA_DIR=DIR where vehicles/, routes/ and data/roads/ are (vs.data_dir)\n"
+            "  VEHSIM_MPI_QUIET=0  under mpirun, keep the output of ranks other than 0\n"
+            "\n"
+            "Under mpirun (built with MPI) every rank runs the script and studies share\n"
+            "their points among the ranks; rank 0 alone writes and prints (docs/cluster.md).\n"
             "\n"
             "See man vehsim.\n",
             progname);
