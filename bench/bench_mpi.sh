@@ -26,34 +26,44 @@ tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 mpi() { mpirun --oversubscribe --bind-to none -n "$@"; }
 
-sweep() { # sweep COMMAND... -> "seconds points bytes_out bytes_in points_sent cpu_seconds"
+sweep() { # sweep COMMAND... -> "seconds points bytes_out bytes_in points_sent cpu_seconds points_by_rank"
   rm -rf "$tmp/sweep"
   local TIMEFORMAT='%U %S' # CPU time of every process of the run (mpirun's ranks are its children)
   { time "$@" "$LIB" sweep "$tmp/sweep" >"$tmp/sweep.out" 2>/dev/null; } 2>"$tmp/cpu"
-  awk -v cpu="$(awk '{ print $1 + $2 }' "$tmp/cpu")" '/^sweep/ { print $2, $3, $4, $5, $6, cpu }' "$tmp/sweep.out"
+  awk -v cpu="$(awk '{ print $1 + $2 }' "$tmp/cpu")" '/^sweep/ { print $2, $3, $4, $5, $6, cpu, $7 }' "$tmp/sweep.out"
 }
 
 echo "== 64-point sweep, demo 4x4 on Belgian paving 30 km/h ($cores cores; $(uptime | sed 's/.*load/load/'))"
-printf "%-34s %8s %9s %11s %8s\n" "configuration" "wall s" "speed-up" "efficiency" "CPU s"
-read -r t1 n _ _ _ c1 <<<"$(VEHSIM_WORKERS=1 sweep "$VEHSIM")"
-row() { # row LABEL SECONDS USABLE_CORES CPU_SECONDS
-  awk -v l="$1" -v t="$2" -v t1="$t1" -v c="$3" -v cpu="$4" \
-    'BEGIN { printf "%-34s %8.2f %9.2f %10.0f%% %8.2f\n", l, t, t1 / t, 100 * t1 / t / c, cpu }'
+printf "%-34s %8s %9s %11s %8s  %s\n" "configuration" "wall s" "speed-up" "efficiency" "CPU s" "points by rank"
+read -r t1 n _ _ _ c1 by <<<"$(VEHSIM_WORKERS=1 sweep "$VEHSIM")"
+row() { # row LABEL SECONDS USABLE_CORES CPU_SECONDS POINTS_BY_RANK
+  awk -v l="$1" -v t="$2" -v t1="$t1" -v c="$3" -v cpu="$4" -v by="$5" \
+    'BEGIN { printf "%-34s %8.2f %9.2f %10.0f%% %8.2f  %s\n", l, t, t1 / t, 100 * t1 / t / c, cpu, by }'
 }
-row "1 process, 1 thread" "$t1" 1 "$c1"
-read -r t _ _ _ _ c <<<"$(VEHSIM_WORKERS=2 sweep "$VEHSIM")"
-row "1 process, 2 threads" "$t" 2 "$c"
+row "1 process, 1 thread" "$t1" 1 "$c1" "$by"
+read -r t _ _ _ _ c by <<<"$(VEHSIM_WORKERS=2 sweep "$VEHSIM")"
+row "1 process, 2 threads" "$t" 2 "$c" "$by"
 for ranks in 1 2 4; do
-  read -r t _ bo bi np c <<<"$(VEHSIM_WORKERS=1 sweep mpi "$ranks" "$VEHSIM")"
-  row "$ranks rank(s) x 1 thread" "$t" $((ranks < cores ? ranks : cores)) "$c"
+  read -r t _ bo bi np c by <<<"$(VEHSIM_WORKERS=1 sweep mpi "$ranks" "$VEHSIM")"
+  row "$ranks rank(s) x 1 thread" "$t" $((ranks < cores ? ranks : cores)) "$c" "$by"
   [ "$ranks" -eq 4 ] && sent=$bo received=$bi handed=$np
 done
 for ranks in 2 3; do
-  read -r t _ _ _ _ c <<<"$(VEHSIM_MPI_ROOT_WORKS=0 VEHSIM_WORKERS=1 sweep mpi "$ranks" "$VEHSIM")"
-  row "$ranks ranks, rank 0 a pure driver" "$t" $((ranks - 1 < cores ? ranks - 1 : cores)) "$c"
+  read -r t _ _ _ _ c by <<<"$(VEHSIM_MPI_ROOT_WORKS=0 VEHSIM_WORKERS=1 sweep mpi "$ranks" "$VEHSIM")"
+  row "$ranks ranks, rank 0 a pure driver" "$t" $((ranks - 1 < cores ? ranks - 1 : cores)) "$c" "$by"
 done
 echo "(efficiency = speed-up / min(ranks, cores); $n simulations, one a point; CPU s = user + system"
 echo " time of every process, start-up included: what the ranks cost beyond the simulations, whatever the load)"
+startup_cpu() { # CPU seconds of the same runs without the sweep
+  local TIMEFORMAT='%U %S'
+  { time "$@" "$LIB" startup >/dev/null 2>&1; } 2>&1 | awk '{ print $1 + $2 }'
+}
+s1=$(startup_cpu "$VEHSIM")
+s4=$(startup_cpu mpi 4 "$VEHSIM")
+read -r _ _ _ _ _ c4 <<<"$(VEHSIM_WORKERS=1 sweep mpi 4 "$VEHSIM")"
+awk -v c1="$c1" -v s1="$s1" -v c4="$c4" -v s4="$s4" -v n="$n" 'BEGIN {
+  printf "CPU beyond start-up: 1 process %.2f s, 4 ranks %.2f s (start-up %.2f and %.2f s): %.1f ms more per point\n",
+         c1 - s1, c4 - s4, s1, s4, 1000 * ((c4 - s4) - (c1 - s1)) / n }'
 
 echo "== communication per point"
 awk -v o="$sent" -v i="$received" -v h="$handed" -v n="$n" \

@@ -2,6 +2,7 @@
 --   vehsim mpi_bench.lua sweep OUT      the demo 4x4 over the Belgian paving at 30 km/h,
 --                                       an 8 x 8 damping grid (+ the baseline: 65 points);
 --                                       prints "sweep SECONDS POINTS BYTES_OUT BYTES_IN"
+--   vehsim mpi_bench.lua startup        the same without the sweep (what a rank costs to start)
 --   vehsim mpi_bench.lua pingpong N     ranks 0 and 1: N round trips of a study's point
 --                                       and answer messages (2 and 6 variables) through
 --                                       vehsim's transport; prints bytes and µs
@@ -10,8 +11,18 @@
 local distribute = require "vehsim.distribute"
 local what = arg[1]
 
-if what == "sweep" then
+if what == "sweep" or what == "startup" then
   local v = vs.vehicle.load(vs.data_dir .. "/vehicles/demo4x4.lua")
+  vs.route.named "belgian_paving"
+  if what == "startup" then return end -- what every rank costs before the study
+  -- a 2-point sweep first: every rank reaches it (the ranks start at different
+  -- moments), so that the one timed below starts together on every rank
+  vs.sweep { vehicle = v, output = arg[2] .. "/warm-up", progress = false,
+    scenarios = { { route = vs.route.half_round { lead_in = 1, radius = 0.05, run_out = 1 }, speed = 30 } },
+    objective = function(runs) return runs[1]:vdv4h "cg" end,
+    variables = { { links = { "axle*.damper.c1" }, values = { 1, 2 } } } }
+  local s = distribute.stats
+  s.points, s.bytes_out, s.bytes_in, s.by_rank = 0, 0, 0, {} -- the timed sweep's alone
   local t0 = vs.wall_clock()
   local r = vs.sweep { vehicle = v, output = arg[2], progress = false,
     scenarios = { { route = "belgian_paving", speed = 30 } },
@@ -20,9 +31,10 @@ if what == "sweep" then
                     count = 8, name = "compression" },
                   { links = { "axle*.damper.c4", "axle*.damper.c5", "axle*.damper.c6" }, from = 0.4, to = 2.5,
                     count = 8, name = "rebound" } } }
-  local s = distribute.stats
-  print(string.format("sweep %.3f %d %d %d %d best %a", vs.wall_clock() - t0, r.simulations, s.bytes_out,
-                      s.bytes_in, s.points, r.best.f))
+  local by = {}
+  for k = 1, vs.mpi.size do by[k] = tostring(s.by_rank[k] or (vs.mpi.size == 1 and r.simulations or 0)) end
+  print(string.format("sweep %.3f %d %d %d %d %s best %a", vs.wall_clock() - t0, r.simulations, s.bytes_out,
+                      s.bytes_in, s.points, table.concat(by, "/"), r.best.f))
 elseif what == "pingpong" then
   local link = require "vehsim.mpi_link"
   local n = tonumber(arg[2]) or 2000

@@ -137,8 +137,10 @@ local Pool = {}
 Pool.__index = Pool
 
 -- What rank 0 sent and received over the job (bench/bench_mpi.sh): points
--- handed out, bytes of their messages and of the answers.
-M.stats = { points = 0, bytes_out = 0, bytes_in = 0 }
+-- handed out, bytes of their messages and of the answers, points evaluated
+-- by each rank (by_rank[r + 1]: the balance of the queue).
+M.stats = { points = 0, bytes_out = 0, bytes_in = 0, by_rank = {} }
+local function count_point(r) M.stats.by_rank[r + 1] = (M.stats.by_rank[r + 1] or 0) + 1 end
 
 local function rank_name(pool, r)
   return string.format("rank %d (%s)", r, pool.hosts[r + 1] or "?")
@@ -208,6 +210,7 @@ function Pool:map(points, evaluate)
     local msg = M.decode(bytes, from)
     busy[from], out = nil, out - 1
     if tag == TAG.result then
+      count_point(from)
       results[msg.id] = { f = msg.f, g = msg.g or {}, terms = msg.terms }
       idle[#idle + 1] = from
     elseif tag == TAG.failed then
@@ -220,7 +223,7 @@ function Pool:map(points, evaluate)
       local i = next_i
       next_i = i + 1
       local ok, res = pcall(evaluate, points[i]) -- rank 0's share, while the others work
-      if ok then results[i] = res else failure = { class = util.class(res), message = tostring(res), raw = res } end
+      if ok then results[i] = res; count_point(0) else failure = { class = util.class(res), message = tostring(res), raw = res } end
       while true do -- whatever arrived meanwhile, without waiting
         local from, tag, bytes = link.recv(-1, 0)
         if not from then break end
