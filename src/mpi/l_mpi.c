@@ -14,11 +14,35 @@
 #include "mpi_link.h"
 #include "vs_lua.h"
 
-static int l_rank(lua_State *L) { lua_pushinteger(L, vs_mpi_rank()); return 1; }
-static int l_size(lua_State *L) { lua_pushinteger(L, vs_mpi_size()); return 1; }
-static int l_host(lua_State *L) { lua_pushstring(L, vs_mpi_host()); return 1; }
-static int l_available(lua_State *L) { lua_pushboolean(L, vs_mpi_available()); return 1; }
-static int l_thread_level(lua_State *L) { lua_pushinteger(L, vs_mpi_thread_level()); return 1; }
+static int l_rank(lua_State *L)
+{
+    lua_pushinteger(L, vs_mpi_rank());
+    return 1;
+}
+
+static int l_size(lua_State *L)
+{
+    lua_pushinteger(L, vs_mpi_size());
+    return 1;
+}
+
+static int l_host(lua_State *L)
+{
+    lua_pushstring(L, vs_mpi_host());
+    return 1;
+}
+
+static int l_available(lua_State *L)
+{
+    lua_pushboolean(L, vs_mpi_available());
+    return 1;
+}
+
+static int l_thread_level(lua_State *L)
+{
+    lua_pushinteger(L, vs_mpi_thread_level());
+    return 1;
+}
 
 static int l_send(lua_State *L)
 {

@@ -97,10 +97,25 @@ int vs_mpi_start(int *argc, char ***argv, char *why, size_t why_size)
     return 0;
 }
 
-int vs_mpi_rank(void) { return rank; }
-int vs_mpi_size(void) { return size; }
-int vs_mpi_available(void) { return 1; }
-int vs_mpi_thread_level(void) { return level; }
+int vs_mpi_rank(void)
+{
+    return rank;
+}
+
+int vs_mpi_size(void)
+{
+    return size;
+}
+
+int vs_mpi_available(void)
+{
+    return 1;
+}
+
+int vs_mpi_thread_level(void)
+{
+    return level;
+}
 
 const char *vs_mpi_host(void)
 {
@@ -191,9 +206,15 @@ int vs_mpi_recv(int source, double timeout, int *from, int *tag, char **bytes, s
     return 1;
 }
 
-const char *vs_mpi_said_bye(int r) { return bye && r >= 0 && r < size ? bye[r] : NULL; }
+const char *vs_mpi_said_bye(int r)
+{
+    return bye && r >= 0 && r < size ? bye[r] : NULL;
+}
 
-void vs_mpi_set_quiet(int q) { quiet = q; }
+void vs_mpi_set_quiet(int q)
+{
+    quiet = q;
+}
 
 /* Rank 0's end: every rank still in a study is told to stop (a STOP of the
  * protocol, tag 8: lua/vehsim/distribute.lua), then every BYE is collected;

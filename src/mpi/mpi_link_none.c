@@ -17,10 +17,25 @@ int vs_mpi_start(int *argc, char ***argv, char *why, size_t why_size)
     return 0;
 }
 
-int vs_mpi_rank(void) { return 0; }
-int vs_mpi_size(void) { return 1; }
-int vs_mpi_available(void) { return 0; }
-int vs_mpi_thread_level(void) { return 0; }
+int vs_mpi_rank(void)
+{
+    return 0;
+}
+
+int vs_mpi_size(void)
+{
+    return 1;
+}
+
+int vs_mpi_available(void)
+{
+    return 0;
+}
+
+int vs_mpi_thread_level(void)
+{
+    return 0;
+}
 
 const char *vs_mpi_host(void)
 {
@@ -63,5 +78,12 @@ int vs_mpi_finish(const char *message, int status)
     return status;
 }
 
-void vs_mpi_set_quiet(int quiet) { (void)quiet; }
-void vs_mpi_abort(int code) { exit(code); }
+void vs_mpi_set_quiet(int quiet)
+{
+    (void)quiet;
+}
+
+void vs_mpi_abort(int code)
+{
+    exit(code);
+}
