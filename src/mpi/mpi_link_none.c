@@ -8,12 +8,25 @@
 
 static char host[256];
 
+/* Started as one of several copies by mpirun or srun: refused, since every
+ * copy would run the whole study on its own (and all but one would find the
+ * output directory locked). */
 int vs_mpi_start(int *argc, char ***argv, char *why, size_t why_size)
 {
     (void)argc;
     (void)argv;
-    (void)why;
-    (void)why_size;
+    static const char *vars[] = {"OMPI_COMM_WORLD_SIZE", "PMI_SIZE"};
+    for (size_t i = 0; i < sizeof vars / sizeof *vars; i++) {
+        const char *n = getenv(vars[i]);
+        if (n && atoi(n) > 1) {
+            snprintf(why, why_size,
+                     "this vehsim is built without MPI, but %s = %s copies of it were started: "
+                     "each would run the whole study alone; build it with MPI (apt-get install "
+                     "libopenmpi-dev, cmake -DVEHSIM_MPI=ON) or run one process",
+                     vars[i], n);
+            return -1;
+        }
+    }
     return 0;
 }
 
