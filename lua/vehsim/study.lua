@@ -676,19 +676,22 @@ local function unpack_best(plan, data)
   return setmetatable(data, M.Best)
 end
 
+-- Rank 0's (or the one process's) optimisation, every phase.
+local function optimise_here(study, plan)
+  local ck <close>, cache = open_output(study, plan)
+  local manifest = start_manifest(plan, ck)
+  ck:write_manifest(manifest)
+  ck:start()
+  local count = { simulations = 0, evaluations = #ck.lines, cached_hits = 0 }
+  local result = run_optimiser(plan, ck, cache, manifest, count)
+  return write_results(plan, ck, cache, manifest, count, result)
+end
+
 function M.optimise(study)
   local plan = check_study(study)
   if not distribute.root then return unpack_best(plan, serve("optimise", plan.ctx)) end
-  plan.ctx.pool = distribute.begin("optimise")
-  return distribute.drive(plan.ctx.pool, function()
-    local ck <close>, cache = open_output(study, plan)
-    local manifest = start_manifest(plan, ck)
-    ck:write_manifest(manifest)
-    ck:start()
-    local count = { simulations = 0, evaluations = #ck.lines, cached_hits = 0 }
-    local result = run_optimiser(plan, ck, cache, manifest, count)
-    return write_results(plan, ck, cache, manifest, count, result)
-  end, pack_best)
+  plan.ctx.pool = distribute.begin("optimise") -- nil for one process
+  return distribute.drive(plan.ctx.pool, function() return optimise_here(study, plan) end, pack_best)
 end
 
 -- ---- after the optimisation: plots and comparisons -----------------------------------------
@@ -1014,6 +1017,24 @@ local function pack_sweep(result)
   return data
 end
 
+-- Rank 0's (or the one process's) sweep, every phase.
+local function sweep_here(spec, plan)
+  local ck <close>, done = open_sweep(spec, plan)
+  local manifest = { vehsim = core.version, script = arg and arg[0] or "(interactive)", axes = plan.axes,
+                     status = "running", started = os.date("!%Y-%m-%dT%H:%M:%SZ"),
+                     resumed = ck.resumed and #ck.rows or nil,
+                     mpi = distribute.manifest(plan.ctx.pool) } -- ranks, threads per rank, host names
+  ck:write_manifest(manifest)
+  ck:start()
+  local ones = {}
+  for k = 1, #plan.vars do ones[k] = 1 end
+  local evaluated = evaluate_grid(spec, plan, ck, done, manifest, ones)
+  ck:close_files()
+  manifest.status, manifest.finished = "finished", os.date("!%Y-%m-%dT%H:%M:%SZ")
+  ck:write_manifest(manifest)
+  return sweep_result(spec, plan, done, ones, evaluated, ck.table_path)
+end
+
 function M.sweep(spec)
   local plan = check_sweep(spec)
   if not distribute.root then
@@ -1021,23 +1042,8 @@ function M.sweep(spec)
     data.variables = plan.vars
     return data
   end
-  plan.ctx.pool = distribute.begin("sweep")
-  return distribute.drive(plan.ctx.pool, function()
-    local ck <close>, done = open_sweep(spec, plan)
-    local manifest = { vehsim = core.version, script = arg and arg[0] or "(interactive)", axes = plan.axes,
-                       status = "running", started = os.date("!%Y-%m-%dT%H:%M:%SZ"),
-                       resumed = ck.resumed and #ck.rows or nil,
-                       mpi = distribute.manifest(plan.ctx.pool) } -- ranks, threads per rank, host names
-    ck:write_manifest(manifest)
-    ck:start()
-    local ones = {}
-    for k = 1, #plan.vars do ones[k] = 1 end
-    local evaluated = evaluate_grid(spec, plan, ck, done, manifest, ones)
-    ck:close_files()
-    manifest.status, manifest.finished = "finished", os.date("!%Y-%m-%dT%H:%M:%SZ")
-    ck:write_manifest(manifest)
-    return sweep_result(spec, plan, done, ones, evaluated, ck.table_path)
-  end, pack_sweep)
+  plan.ctx.pool = distribute.begin("sweep") -- nil for one process
+  return distribute.drive(plan.ctx.pool, function() return sweep_here(spec, plan) end, pack_sweep)
 end
 
 -- vs.multistart{ <an optimise study>, starts = { {x...}, ... } | count = n, seed = 1 }:

@@ -48,3 +48,4 @@ elseif what == "multistart" then
   for _, o in ipairs(m.optima) do print(string.format("optimum %a at %a %a", o.f, o.x[1], o.x[2])) end
 end
 print("rank " .. vs.mpi.rank .. " of " .. vs.mpi.size .. " done") -- rank 0's alone reaches stdout
+io.stderr:write("stderr of rank " .. vs.mpi.rank .. "\n")           -- and stderr

@@ -38,7 +38,7 @@ check "sweep on 3 ranks: exit 0" [ $? -eq 0 ]
 check "sweep on 3 ranks: sweep.csv byte for byte" same "$tmp/sweep1/sweep.csv" "$tmp/sweep3/sweep.csv"
 check "sweep on 3 ranks: the printed answer" is "$(head -1 <<<"$out3")" "$(head -1 <<<"$out1")"
 check "only rank 0 prints" is "$(tail -n +2 <<<"$out3")" "rank 0 of 3 done"
-check "nothing on stderr" is "$(cat "$tmp/err3")" ""
+check "only rank 0 writes to stderr" is "$(grep '^stderr of rank' "$tmp/err3")" "stderr of rank 0"
 manifest=$(cat "$tmp/sweep3/manifest.lua")
 check "the manifest records the ranks" contains "$manifest" "ranks = 3"
 check "the manifest records host names" contains "$manifest" "hosts = {"
