@@ -8,6 +8,7 @@
 -- vs.simulate_many{ {vehicle, route, opts}, ... } -> runs, errors (in parallel)
 -- vs.workers([n])
 local core = require "vehsim.core"
+local progress = require "vehsim.progress"
 local util = require "vehsim.util"
 local fail = util.fail
 
@@ -89,7 +90,7 @@ local function check_static(fn, vehicle, eq)
           local key = string.format("%q %s %s", vehicle.name, axle, c.name)
           if not warned_static[key] then
             warned_static[key] = true
-            io.stderr:write(message)
+            progress.write(message) -- clears a live progress line first
           end
         end
       end
@@ -147,7 +148,7 @@ local function note_short_run(fn, vehicle, route, opts)
                                 util.where(), fn, t_end, speed, speed / 3.6 * t_end, route:finish(), t)
   if noted[message] then return end
   noted[message] = true
-  io.stderr:write(message)
+  progress.write(message) -- clears a live progress line first
 end
 
 -- opts with the default t_end filled in (a copy: the caller's table stays as it was)

@@ -49,6 +49,7 @@ local identity = require "vehsim.identity"
 local interrupt = require "vehsim.interrupt"
 local legacy = require "vehsim.legacy"
 local minimize = require "vehsim.minimize"
+local progress = require "vehsim.progress"
 local constraint = require "vehsim.constraint"
 local simulation = require "vehsim.simulation"
 local spectral = require "vehsim.linear_study" -- spectral scenarios (no simulation)
@@ -205,6 +206,12 @@ local function show_x(x)
   local t = {}
   for i, v in ipairs(x) do t[i] = string.format("%.6g", v) end
   return "{" .. table.concat(t, ", ") .. "}"
+end
+
+local function var_names(vars)
+  local t = {}
+  for k, var in ipairs(vars) do t[k] = var.name end
+  return t
 end
 
 local function hexs(x)
@@ -519,11 +526,13 @@ end
 
 -- Phase 3: the problem the optimiser sees. batch(points) evaluates points
 -- (simulations for the new ones in one parallel batch; each recorded in
--- lfopc.grf and history.csv); report(info) is the progress line. The counts
+-- lfopc.grf and history.csv); report(info) updates the progress line. The counts
 -- go in `count` (simulations, evaluations, cached_hits).
-local function build_problem(plan, ck, cache, count)
+local function build_problem(plan, ck, cache, count, line)
   local vars, scenarios = plan.vars, plan.scenarios
-  local t0 = core.wall_clock()
+  local function show_counts()
+    line:update { evaluations = count.evaluations, simulations = count.simulations, cached = count.cached_hits }
+  end
 
   local function batch(points)
     local out, todo, fresh = {}, {}, {}
@@ -555,25 +564,26 @@ local function build_problem(plan, ck, cache, count)
       for j = 1, #g do cells[#cells + 1] = string.format("%.10g", g[j]) end
       ck:append(table.concat(cells, ","))
     end
+    show_counts() -- a step may take many batches: the counts move between steps too
     return out
   end
 
-  -- progress on stderr, a line per optimiser step: phase, step, F here, the
-  -- answer so far (the best feasible F and its X, or the least violation
-  -- while nothing is feasible), gradient norm, simulations, wall time and
-  -- rate (an iterative method has no honest ETA: max_steps bounds each phase)
+  -- the progress line at each optimiser step: phase and step, the answer so far
+  -- (the best feasible F and its X, or the least violation while nothing is
+  -- feasible). No ETA: an iterative method stops when it converges, which no
+  -- count foretells; max_steps bounds each phase (and the phases are not
+  -- counted beforehand), so the cap is shown instead, as a cap.
+  local cap = plan.method:find "^nlopt" and plan.core_opts.max_evaluations
+              and string.format(" (at most %d evaluations)", plan.core_opts.max_evaluations)
+              or not plan.method:find "^nlopt" and string.format(" (at most %d a phase)", plan.core_opts.max_steps or 1000)
+              or ""
   local function report(info)
-    if not plan.progress then return end
-    local elapsed = core.wall_clock() - t0
-    local whole = math.floor(elapsed)
-    local answer = not info.best_x and ""
-      or info.best_feasible and string.format("  best feasible F = %.6g at %s", info.best_f, show_x(info.best_x))
-      or string.format("  no feasible point yet (least violation %.3g)", info.best_violation)
-    io.stderr:write(string.format("[%s] phase %d step %d  F = %.6g%s  |grad F| = %.3g  simulations %d%s  " ..
-                                  "elapsed %d:%02d  %.0f simulations/min\n", info.method, info.phase, info.step,
-                                  info.f, answer, info.grad_norm, count.simulations,
-                                  count.cached_hits > 0 and string.format(" (+%d from the checkpoint)", count.cached_hits) or "",
-                                  whole // 60, whole % 60, elapsed > 0 and count.simulations * 60 / elapsed or 0))
+    local feasible -- nil before the first point
+    if info.best_x then feasible = info.best_feasible == true end
+    line:update { phase = string.format("phase %d step %d%s", info.phase, info.step, cap),
+                  best_f = feasible and info.best_f or nil, best_x = feasible and info.best_x or nil,
+                  feasible = feasible, violation = info.best_violation }
+    show_counts()
   end
   return batch, report
 end
@@ -601,9 +611,13 @@ local function record_failure(plan, ck, manifest, steps, count, result)
 end
 
 -- Phase 4: the optimiser over the problem. Returns its result (a minimize.Result).
-local function run_optimiser(plan, ck, cache, manifest, count)
+local function run_optimiser(plan, ck, cache, manifest, count, outer)
   local steps = {}
-  local batch, report = build_problem(plan, ck, cache, count)
+  -- finished here when the optimiser is (the plots and the comparison come after it), or by
+  -- <close> on an error or Ctrl-C
+  local line <close> = progress.line { what = plan.method, names = var_names(plan.vars), enabled = plan.progress,
+                                       parent = outer }
+  local batch, report = build_problem(plan, ck, cache, count, line)
   local ok, result = pcall(core.optim.minimize, {
     batch = batch, constraints = { inequality = #plan.constraints }, x0 = plan.x0, lower = plan.lower,
     upper = plan.upper, method = plan.method, options = plan.core_opts, progress = steps_into(steps, report),
@@ -614,6 +628,9 @@ local function run_optimiser(plan, ck, cache, manifest, count)
   local answer = cache[hexs(result.x)]
   ck:write("lfopc.grf", grf_record(result.f, answer and answer.terms, result.x))
   ck:close_files() -- checked: the checkpoint is whole on disk
+  line:update { best_f = result.feasible and result.f or nil, best_x = result.x, feasible = result.feasible,
+                violation = result.max_violation }
+  line:finish(result.converged and "converged" or "stopped: not converged")
   return setmetatable(result, minimize.Result)
 end
 
@@ -645,16 +662,19 @@ local function write_results(plan, ck, cache, manifest, count, result)
   return best
 end
 
-function M.optimise(study)
+-- outer: the progress line of a multistart running this study
+local function optimise(study, outer)
   local plan = check_study(study)
   local ck <close>, cache = open_output(study, plan)
   local manifest = start_manifest(plan, ck)
   ck:write_manifest(manifest)
   ck:start()
   local count = { simulations = 0, evaluations = #ck.lines, cached_hits = 0 }
-  local result = run_optimiser(plan, ck, cache, manifest, count)
+  local result = run_optimiser(plan, ck, cache, manifest, count, outer)
   return write_results(plan, ck, cache, manifest, count, result)
 end
+
+function M.optimise(study) return optimise(study) end
 
 -- ---- after the optimisation: plots and comparisons -----------------------------------------
 
@@ -883,6 +903,42 @@ local function grid_point(plan, i, j)
   return #plan.vars == 2 and { axes[1][i], axes[2][j] } or { axes[1][i] }
 end
 
+-- The sweep's progress line: the grid's distinct points done (from sweep.csv
+-- or here) of all, the best F so far and its X. Returns the line and
+-- show(evaluated), called after each row.
+local function sweep_line(spec, plan, rows, done)
+  local total, seen, counted, best = 0, {}, {}, nil
+  for _, row in ipairs(rows) do
+    for _, x in ipairs(row) do
+      local key = hexs(x)
+      if not seen[key] then seen[key], total = true, total + 1 end
+    end
+  end
+  local n_done, r_next = 0, 1
+  local line = progress.line { what = "sweep", total = total, unit = "points", names = var_names(plan.vars),
+                               enabled = spec.progress }
+  local function show(evaluated)
+    for r = r_next, #rows do -- the rows finished since the last call
+      local complete = true
+      for _, x in ipairs(rows[r]) do
+        local key = hexs(x)
+        local F = done[key]
+        if F == nil then complete = false
+        elseif not counted[key] then
+          counted[key], n_done = true, n_done + 1
+          if not best or F < best.f then best = { f = F, x = x } end
+        end
+      end
+      if not complete then break end
+      r_next = r + 1
+    end
+    line:update { done = n_done, fresh = evaluated, evaluations = evaluated,
+                  simulations = evaluated * #plan.scenarios, cached = n_done - evaluated,
+                  best_f = best and best.f, best_x = best and best.x }
+  end
+  return line, show
+end
+
 -- Phase 3: the grid a row at a time (the baseline X = 1 first): each row in
 -- parallel, sweep.csv growing as it goes. On failure the manifest says so and
 -- the error goes on up. Returns the number of points evaluated here.
@@ -894,10 +950,11 @@ local function evaluate_grid(spec, plan, ck, done, manifest, ones)
     for i = 1, #axes[1] do row[i] = grid_point(plan, i, j) end
     rows[#rows + 1] = row
   end
-  local t0 = core.wall_clock()
+  local line <close>, show = sweep_line(spec, plan, rows, done)
   local evaluated = 0
+  show(evaluated)
   local ok_loop, loop_err = pcall(function()
-    for r, row in ipairs(rows) do
+    for _, row in ipairs(rows) do
       local todo = {}
       for _, x in ipairs(row) do if not done[hexs(x)] then todo[#todo + 1] = x end end
       if #todo > 0 then
@@ -912,11 +969,7 @@ local function evaluate_grid(spec, plan, ck, done, manifest, ones)
         end
         evaluated = evaluated + #todo
       end
-      if spec.progress ~= false and core.is_terminal(2) then
-        local el = core.wall_clock() - t0
-        io.stderr:write(string.format("[sweep] row %d of %d, %d points simulated, %.0f s, ETA %.0f s\n", r - 1, ny,
-                                      evaluated, el, r > 1 and el / (r - 1) * (ny - r + 1) or 0))
-      end
+      show(evaluated)
     end
   end)
   if not ok_loop then -- interrupted or failed: the manifest says so, sweep.csv keeps the points
@@ -1023,6 +1076,9 @@ function M.multistart(spec)
   -- one multistart per directory; each start_<k> is an optimisation with its own
   -- checkpoint, identity and lock (its start is part of its identity)
   local lock <close> = checkpoint.lock(out, "multistart")
+  -- not drawn itself: it heads each start's line ("[multistart 1/4 starts] [lfopc] ...") and
+  -- gives it the ETA, from the starts done (each start's line ends with a newline: a record of it)
+  local outer = progress.line { what = "multistart", total = #starts, unit = "starts", context = true }
   for s, x0 in ipairs(starts) do
     local study = {}
     for k, val in pairs(base) do study[k] = val end
@@ -1034,7 +1090,8 @@ function M.multistart(spec)
       study.variables[k] = copy
     end
     study.output = string.format("%s/start_%d", out, s)
-    runs[s] = M.optimise(study)
+    runs[s] = optimise(study, outer)
+    outer:update { done = s }
   end
   local optima, infeasible = {}, {}
   for s, r in ipairs(runs) do

@@ -1,5 +1,6 @@
 /* l_module.c — the C module "vehsim.core": one table per object type.
  * lua/vehsim/init.lua builds the friendly `vs` namespace on top of it. */
+#include <sys/ioctl.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -9,6 +10,21 @@
 static int is_terminal(lua_State *L)
 {
     lua_pushboolean(L, isatty((int)vs_lua_opt_integer(L, 1, 2)));
+    return 1;
+}
+
+/* core.terminal_width(fd): the columns of the terminal on fd (2 = stderr), or nil when
+ * it is not a terminal or does not say: the progress line is cut to it so it never wraps. */
+static int terminal_width(lua_State *L)
+{
+#ifdef TIOCGWINSZ
+    struct winsize ws;
+    if (ioctl((int)vs_lua_opt_integer(L, 1, 2), TIOCGWINSZ, &ws) == 0 && ws.ws_col > 0) {
+        lua_pushinteger(L, ws.ws_col);
+        return 1;
+    }
+#endif
+    lua_pushnil(L);
     return 1;
 }
 
@@ -31,6 +47,8 @@ int luaopen_vehsim_core(lua_State *L)
     lua_setfield(L, -2, "wall_clock");
     lua_pushcfunction(L, is_terminal);
     lua_setfield(L, -2, "is_terminal");
+    lua_pushcfunction(L, terminal_width);
+    lua_setfield(L, -2, "terminal_width");
     vs_lua_push_set_module_dir(L);
     lua_setfield(L, -2, "set_module_dir");
     vs_lua_push_where(L);
