@@ -12,6 +12,7 @@
 --   line:update{ phase =, done =, fresh =, best_f =, best_x =, feasible =, violation =,
 --                evaluations =, simulations =, cached = }   -- fields merge into the state
 --   line:finish([status])       -- the last line, ended by a newline; status e.g. "interrupted"
+--   progress.why(err)           -- that status for an error caught by pcall
 --   progress.write(text)        -- text for stderr while a line may be live (a warning)
 --
 -- On a terminal the line is rewritten in place ("\r", the text, erase to the end of the
@@ -49,7 +50,7 @@ local function cut(text, n)
 end
 
 local function clock_text(seconds)
-  local s = math.floor(seconds + 0.5)
+  local s = math.floor(seconds) -- as a stopwatch shows it
   if s >= 3600 then return string.format("%d:%02d:%02d", s // 3600, s // 60 % 60, s % 60) end
   return string.format("%d:%02d", s // 60, s % 60)
 end
@@ -174,10 +175,18 @@ function Line:finish(status)
   if live == self then live = nil end
 end
 
--- a <close> variable: the line ends on a normal exit, an error or an interruption
+-- a <close> variable: the line ends on a normal exit, an error or an interruption. The
+-- error seen here may already be a host's message text (Lua 5.4 runs the message handler
+-- of lua_pcall before closing), so a caller that caught the error itself finishes the line
+-- with the right word first; this is the fallback that keeps the prompt off the line.
 function Line:__close(err)
   if err == nil then return self:finish() end
-  self:finish(interrupt.is(err) and "interrupted" or "stopped by an error")
+  self:finish(interrupt.is(err) and "interrupted" or "stopped")
+end
+
+-- the status word for an error caught by pcall
+function M.why(err)
+  return interrupt.is(err) and "interrupted" or "stopped by an error"
 end
 
 -- Text for stderr that may come while a line is live (a warning from a simulation):

@@ -622,7 +622,10 @@ local function run_optimiser(plan, ck, cache, manifest, count, outer)
     batch = batch, constraints = { inequality = #plan.constraints }, x0 = plan.x0, lower = plan.lower,
     upper = plan.upper, method = plan.method, options = plan.core_opts, progress = steps_into(steps, report),
   })
-  if not ok then record_failure(plan, ck, manifest, steps, count, result) end
+  if not ok then
+    line:finish(progress.why(result))
+    record_failure(plan, ck, manifest, steps, count, result)
+  end
   -- the last record of lfopc.grf is the answer (its F and X), as in lfopc.out
   -- (cut again on resume, which keeps only the evaluations' records)
   local answer = cache[hexs(result.x)]
@@ -973,6 +976,7 @@ local function evaluate_grid(spec, plan, ck, done, manifest, ones)
     end
   end)
   if not ok_loop then -- interrupted or failed: the manifest says so, sweep.csv keeps the points
+    line:finish(progress.why(loop_err))
     pcall(ck.close_files, ck)
     manifest.status = interrupt.is(loop_err) and "interrupted" or "failed"
     manifest.error = tostring(loop_err)
