@@ -206,14 +206,17 @@ do
     error("boom")
   end)
   T.ok(not ok, "the error goes on up")
-  T.ok(s:text():find("stopped by an error\27%[K\n$"), "an error finishes the line with a newline: " .. s:text())
+  T.ok(s:text():find("stopped\27%[K\n$"), "an error finishes the line with a newline: " .. s:text())
   local s2 = fake()
   pcall(function()
     local line <close> = progress.line { what = "sweep", stream = s2, terminal = true, clock = clock }
     line:update { done = 1 }
     error("study.lua:12: interrupted", 0) -- how Ctrl-C arrives (vehsim.interrupt)
   end)
-  T.ok(s2:text():find("interrupted\27%[K\n$"), "Ctrl-C finishes the line, saying so: " .. s2:text())
+  T.ok(s2:text():find("interrupted\27%[K\n$"), "Ctrl-C finishes the line, saying so: " .. s2:text())  local _, e = pcall(error, "boom")
+  local _, i = pcall(require "vehsim.util".fail_as, "interrupted", nil, "optimise: interrupted after 3 evaluations")
+  T.eq(progress.why(e), "stopped by an error", "why: an error")
+  T.eq(progress.why(i), "interrupted", "why: an interruption (an error value of class interrupted)")
 end
 
 do -- a warning while a line is live: the line is cleared first and drawn again after it
