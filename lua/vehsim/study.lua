@@ -575,7 +575,8 @@ local function build_problem(plan, ck, cache, count, line)
   -- counted beforehand), so the cap is shown instead, as a cap.
   local cap = plan.method:find "^nlopt" and plan.core_opts.max_evaluations
               and string.format(" (at most %d evaluations)", plan.core_opts.max_evaluations)
-              or not plan.method:find "^nlopt" and string.format(" (at most %d a phase)", plan.core_opts.max_steps or 1000)
+              or not plan.method:find "^nlopt" and string.format(" (at most %d%s)", plan.core_opts.max_steps or 1000,
+                                                                  plan.method == "lfopc" and " a phase" or "")
               or ""
   local function report(info)
     local feasible -- nil before the first point
