@@ -51,8 +51,12 @@
 --   max_frames = 1500 (refuse bigger GIFs)
 local plot = require "vehsim.plot"
 local G = require "vehsim.gnuplot"
+local gif = require "vehsim.gif"
+local simulation = require "vehsim.simulation" -- the number of cores to draw on
 local util = require "vehsim.util"
 local sandbox = require "vehsim.sandbox"
+local files = require "vehsim.files"
+local interrupt = require "vehsim.interrupt"
 
 local M = {}
 
@@ -452,8 +456,9 @@ local function animation_view(P, geometry, route, ks, opts)
   return view
 end
 
--- Phase 5: the gnuplot script, its "set output" line left for G.render to fill.
--- Returns the lines and the index of that line.
+-- Phase 5: the gnuplot script: its head (the terminal, its "set output" line left for
+-- the renderer to fill, the fixed settings) and each frame's lines (data and plot).
+-- Returns the head's lines, the index of that line and the frames' texts.
 local function animation_script(P, geometry, route, ks, view, ext, delay, opts)
   local W, H = view.W, view.H
   local lm, rm, bm, tm = table.unpack(view.margins)
@@ -461,7 +466,9 @@ local function animation_script(P, geometry, route, ks, view, ext, delay, opts)
                                             P.k ~= 1 and string.format(" (vertical motion ×%g)", P.k) or "")
   local L = {}
   if ext == "gif" then
-    L[#L + 1] = string.format("set terminal gif animate delay %d loop 0 optimize size %d,%d noenhanced font 'sans,10'",
+    -- butt: thick lines drawn by gd's thickness, not a brush stamped pixel by pixel (a
+    -- quarter of the time; the ends are square, invisible at these widths)
+    L[#L + 1] = string.format("set terminal gif animate delay %d loop 0 optimize butt size %d,%d noenhanced font 'sans,10'",
                               delay, W, H)
   else
     L[#L + 1] = string.format("set terminal png size %d,%d noenhanced font 'sans,10'", W, H)
@@ -478,11 +485,36 @@ local function animation_script(P, geometry, route, ks, view, ext, delay, opts)
   L[#L + 1] = "set grid lc rgb '#e0e0e0'"
   L[#L + 1] = "set style fill solid 1.0"
   L[#L + 1] = "unset key"
-  for _, k in ipairs(ks) do
-    frame_script(L, P, geometry, frame(P, geometry, k), view, route, opts)
+  local frames = {}
+  for i, k in ipairs(ks) do
+    local F = {}
+    frame_script(F, P, geometry, frame(P, geometry, k), view, route, opts)
+    frames[i] = table.concat(F, "\n")
   end
-  L[#L + 1] = "set output"
-  return L, output_line
+  return L, output_line, frames
+end
+
+-- Phase 6: gnuplot draws. A GIF of many frames is drawn in parts, one gnuplot a core
+-- (libgd's terminal spends ~15 ms a frame, the script's making ~3), each part a run of
+-- consecutive frames, joined by vehsim.gif. Returns the picture's bytes, or nil, message.
+local MIN_PART = 25 -- frames: below this a process's start-up (~30 ms) outweighs the gain
+local function render(L, output_line, frames, ext)
+  local function script(output, from, to)
+    L[output_line] = "set output " .. output
+    return table.concat(L, "\n") .. "\n" .. table.concat(frames, "\n", from, to) .. "\nset output\n"
+  end
+  local n = ext == "gif" and math.min(simulation.workers(), #frames // MIN_PART) or 1
+  if n <= 1 then return G.render(function(output) return script(output, 1, #frames) end) end
+  local builds = {}
+  for p = 1, n do
+    local from, to = (p - 1) * #frames // n + 1, p * #frames // n
+    builds[p] = function(output) return script(output, from, to) end
+  end
+  local parts, why = G.render_all(builds)
+  if not parts then return nil, why end
+  local ok, bytes = pcall(gif.join, parts)
+  if not ok then return nil, bytes end
+  return bytes
 end
 
 function M.animate(run, file, opts)
@@ -492,12 +524,11 @@ function M.animate(run, file, opts)
   local geometry = animation_geometry(P, opts)
   local ks, every, delay = frame_instants(P, ext, opts)
   local view = animation_view(P, geometry, route, ks, opts)
-  local L, output_line = animation_script(P, geometry, route, ks, view, ext, delay, opts)
-  local written, why = G.render(function(output)
-    L[output_line] = "set output " .. output
-    return table.concat(L, "\n") .. "\n"
-  end, file)
-  if not written then fail("%s", util.message(why)) end
+  local L, output_line, frames = animation_script(P, geometry, route, ks, view, ext, delay, opts)
+  local bytes, why = render(L, output_line, frames, ext)
+  if not bytes then fail("%s", util.message(why)) end
+  local written, err = interrupt.pcall(files.write_string, file, bytes)
+  if not written then fail("%s", util.message(err)) end
   return file, { frames = #ks, delay = delay, size = { view.W, view.H }, width = view.width,
                  from = P.time[ks[1]], to = P.time[ks[#ks]], every = every }
 end

@@ -14,6 +14,9 @@
 --       `file` by files.write (atomic, symlinks and devices respected), or,
 --       with file = nil, returned as text. The temporary file is removed
 --       whatever happens (also when an interruption stops the run).
+--   G.render_all(builds)   -> { text, ... }, or nil, message
+--       several scripts at once, one gnuplot process each (on as many cores):
+--       builds[i](output) as for render; the pictures come back as text.
 local core = require "vehsim.core"
 local files = require "vehsim.files"
 local interrupt = require "vehsim.interrupt"
@@ -123,6 +126,45 @@ local function render(build, file, tmp)
   local written, err = interrupt.pcall(files.write_string, file, bytes)
   if not written then return nil, err end
   return file
+end
+
+-- The scripts in files, one gnuplot each, started together, waited for in turn.
+local function render_all(builds, tmps)
+  local prog, why = find()
+  if not prog then return nil, why end
+  local cmd = {}
+  for i, build in ipairs(builds) do
+    local t = { script = os.tmpname(), out = os.tmpname(), err = os.tmpname() }
+    tmps[i] = t
+    local f, err = io.open(t.script, "wb") -- private temporary files: no atomic write needed
+    if not (f and f:write(build(core.gnuplot.path(t.out))) and f:close()) then
+      return nil, string.format("cannot write a gnuplot script to %s: %s", t.script, tostring(err))
+    end
+    cmd[#cmd + 1] = string.format("%s %s 2>%s & p%d=$!", shell_quote(prog), shell_quote(t.script), shell_quote(t.err), i)
+  end
+  for i = 1, #builds do cmd[#cmd + 1] = string.format("wait $p%d; echo $?", i) end
+  local pipe = io.popen(table.concat(cmd, "\n"), "r")
+  if not pipe then return nil, string.format("cannot start gnuplot ('%s')", prog) end
+  local statuses = pipe:read("a")
+  pipe:close()
+  local pictures, i = {}, 0
+  for code in statuses:gmatch("%d+") do
+    i = i + 1
+    if code ~= "0" then
+      return nil, string.format("gnuplot failed (exit %s):\n  %s", code, error_excerpt(read_all(tmps[i].err)))
+    end
+    pictures[i] = read_all(tmps[i].out) or ""
+  end
+  if i ~= #builds then return nil, "gnuplot: the shell running the processes stopped" end
+  return pictures
+end
+
+function M.render_all(builds)
+  local tmps = {}
+  local result = table.pack(pcall(render_all, builds, tmps))
+  for _, t in ipairs(tmps) do os.remove(t.script); os.remove(t.out); os.remove(t.err) end
+  if not result[1] then error(result[2], 0) end
+  return table.unpack(result, 2, result.n)
 end
 
 function M.render(build, file)

@@ -15,41 +15,14 @@ local function read(path)
   return s
 end
 
--- GIF frames: walk the blocks (header, logical screen, colour table, extensions, images)
+-- GIF frames: the tests' own reader (gifread.lua): size, images, graphic controls
+local gifread = require "gifread"
 local function gif_info(s)
-  if s:sub(1, 6) ~= "GIF89a" then return nil end
-  local w, h = s:byte(7) + 256 * s:byte(8), s:byte(9) + 256 * s:byte(10)
-  local flags = s:byte(11)
-  local p = 14
-  if flags & 0x80 ~= 0 then p = p + 3 * (1 << ((flags & 7) + 1)) end
-  local frames, controls = 0, 0
-  local function skip_sub(q)        -- data sub-blocks until the 0 terminator
-    while true do
-      local n = s:byte(q)
-      if not n then return nil end
-      q = q + 1
-      if n == 0 then return q end
-      q = q + n
-    end
-  end
-  while p <= #s do
-    local b = s:byte(p)
-    if b == 0x3B then break
-    elseif b == 0x21 then
-      if s:byte(p + 1) == 0xF9 then controls = controls + 1 end
-      p = skip_sub(p + 2)
-    elseif b == 0x2C then
-      frames = frames + 1
-      local lflags = s:byte(p + 9)
-      p = p + 10
-      if lflags & 0x80 ~= 0 then p = p + 3 * (1 << ((lflags & 7) + 1)) end
-      p = skip_sub(p + 1)           -- LZW minimum code size, then the image data
-    else
-      return nil                    -- not a well-formed GIF
-    end
-    if not p then return nil end
-  end
-  return { width = w, height = h, frames = frames, controls = controls }
+  local g = gifread.read(s)
+  if not g then return nil end
+  local controls = 0
+  for _, f in ipairs(g.frames) do controls = controls + (f.delay and 1 or 0) end
+  return { width = g.width, height = g.height, frames = #g.frames, controls = controls }
 end
 
 local file, info = vs.animate(run, dir .. "/halfround.gif", { size = { 480, 240 }, every = 5 })
