@@ -234,7 +234,37 @@ local function is_closed(set)
   return n >= 3 and math.abs(set.x[1] - set.x[n]) < 1e-9 and math.abs(set.y[1] - set.y[n]) < 1e-9
 end
 
-local function frame_script(L, P, geometry, fr, view, route, opts)
+-- The road for every frame at once: sampled over all that comes into view at the density
+-- a frame's own sampling had (1200 points a view's width), each point formatted once
+-- (sampling and formatting each frame afresh was most of the script's making).
+local ROAD_POINTS = 1200
+local function road_rows(P, route, view, ks)
+  local lo, hi = view.a, view.b
+  if view.follow then
+    lo = P.speed * P.time[ks[1]] + view.centre - view.width / 2
+    hi = P.speed * P.time[ks[#ks]] + view.centre + view.width / 2
+  end
+  lo, hi = math.max(lo, route:start()), math.min(hi, route:finish())
+  local road = { xs = {}, rows = {} }
+  if not (lo < hi) then return road end
+  local xs, ys = plot.route_samples(route, { from = lo, to = hi,
+                                             max_points = math.max(10, math.ceil(ROAD_POINTS * (hi - lo) / view.width) + 2) })
+  for i = 1, #xs do road.rows[i] = num(xs[i]) .. " " .. num(P.k * ys[i]) end
+  road.xs = xs
+  return road
+end
+
+-- the first index whose x is > a (binary search)
+local function first_after(xs, a)
+  local lo, hi = 1, #xs + 1
+  while lo < hi do
+    local mid = (lo + hi) // 2
+    if xs[mid] > a then hi = mid else lo = mid + 1 end
+  end
+  return lo
+end
+
+local function frame_script(L, P, geometry, fr, view, route, road, opts)
   local a, b
   if view.follow then
     local centre = fr.x + view.centre
@@ -242,12 +272,16 @@ local function frame_script(L, P, geometry, fr, view, route, opts)
   else
     a, b = view.a, view.b
   end
-  -- the road: a closed polygon down to the bottom of the view
-  local xs, ys = plot.route_samples(route, { from = math.max(a, route:start()), to = math.min(b, route:finish()),
-                                           max_points = 1200 })
+  -- the road: a closed polygon down to the bottom of the view; its ends where the view
+  -- cuts it, the shared samples between them
+  local a1, b1 = math.max(a, route:start()), math.min(b, route:finish())
   local rows = {}
   if a < route:start() then rows[#rows + 1] = num(a) .. " " .. num(P.k * route:height(route:start())) end
-  for i = 1, #xs do rows[#rows + 1] = num(xs[i]) .. " " .. num(P.k * ys[i]) end
+  rows[#rows + 1] = num(a1) .. " " .. num(P.k * route:height(a1))
+  local i0, i1 = first_after(road.xs, a1), first_after(road.xs, b1) - 1
+  if i1 >= i0 and road.xs[i1] == b1 then i1 = i1 - 1 end
+  if i1 >= i0 then rows[#rows + 1] = table.concat(road.rows, "\n", i0, i1) end
+  rows[#rows + 1] = num(b1) .. " " .. num(P.k * route:height(b1))
   if b > route:finish() then rows[#rows + 1] = num(b) .. " " .. num(P.k * route:height(route:finish())) end
   local road_line = table.concat(rows, "\n")
   block(L, "$road", { road_line })
@@ -486,9 +520,10 @@ local function animation_script(P, geometry, route, ks, view, ext, delay, opts)
   L[#L + 1] = "set style fill solid 1.0"
   L[#L + 1] = "unset key"
   local frames = {}
+  local road = road_rows(P, route, view, ks)
   for i, k in ipairs(ks) do
     local F = {}
-    frame_script(F, P, geometry, frame(P, geometry, k), view, route, opts)
+    frame_script(F, P, geometry, frame(P, geometry, k), view, route, road, opts)
     frames[i] = table.concat(F, "\n")
   end
   return L, output_line, frames
@@ -503,8 +538,9 @@ local function render(L, output_line, frames, ext)
     L[output_line] = "set output " .. output
     return table.concat(L, "\n") .. "\n" .. table.concat(frames, "\n", from, to) .. "\nset output\n"
   end
-  local n = ext == "gif" and math.min(simulation.workers(), #frames // MIN_PART) or 1
-  if n <= 1 then return G.render(function(output) return script(output, 1, #frames) end) end
+  -- (a script file, not a pipe: gnuplot reads a pipe in small pieces, 0.5 s of system
+  -- time for the 5 MB of a 6 s animation)
+  local n = math.max(1, ext == "gif" and math.min(simulation.workers(), #frames // MIN_PART) or 1)
   local builds = {}
   for p = 1, n do
     local from, to = (p - 1) * #frames // n + 1, p * #frames // n
@@ -512,6 +548,7 @@ local function render(L, output_line, frames, ext)
   end
   local parts, why = G.render_all(builds)
   if not parts then return nil, why end
+  if n == 1 then return parts[1] end
   local ok, bytes = pcall(gif.join, parts)
   if not ok then return nil, bytes end
   return bytes

@@ -128,34 +128,34 @@ local function render(build, file, tmp)
   return file
 end
 
--- The scripts in files, one gnuplot each, started together, waited for in turn.
+-- The scripts in files, one gnuplot each, each started as soon as its script is
+-- written (the next script is made while it draws), then waited for in turn.
 local function render_all(builds, tmps)
   local prog, why = find()
   if not prog then return nil, why end
-  local cmd = {}
+  local running = {}
   for i, build in ipairs(builds) do
     local t = { script = os.tmpname(), out = os.tmpname(), err = os.tmpname() }
     tmps[i] = t
     local f, err = io.open(t.script, "wb") -- private temporary files: no atomic write needed
     if not (f and f:write(build(core.gnuplot.path(t.out))) and f:close()) then
+      for _, pipe in ipairs(running) do pipe:close() end
       return nil, string.format("cannot write a gnuplot script to %s: %s", t.script, tostring(err))
     end
-    cmd[#cmd + 1] = string.format("%s %s 2>%s & p%d=$!", shell_quote(prog), shell_quote(t.script), shell_quote(t.err), i)
+    running[i] = io.popen(string.format("%s %s 2>%s; echo $?", shell_quote(prog), shell_quote(t.script),
+                                        shell_quote(t.err)), "r")
+    if not running[i] then return nil, string.format("cannot start gnuplot ('%s')", prog) end
   end
-  for i = 1, #builds do cmd[#cmd + 1] = string.format("wait $p%d; echo $?", i) end
-  local pipe = io.popen(table.concat(cmd, "\n"), "r")
-  if not pipe then return nil, string.format("cannot start gnuplot ('%s')", prog) end
-  local statuses = pipe:read("a")
-  pipe:close()
-  local pictures, i = {}, 0
-  for code in statuses:gmatch("%d+") do
-    i = i + 1
-    if code ~= "0" then
-      return nil, string.format("gnuplot failed (exit %s):\n  %s", code, error_excerpt(read_all(tmps[i].err)))
+  local pictures, failure = {}, nil
+  for i, pipe in ipairs(running) do -- every one waited for, also after a failure
+    local code = pipe:read("a"):match("%d+")
+    pipe:close()
+    if code ~= "0" and not failure then
+      failure = string.format("gnuplot failed (exit %s):\n  %s", tostring(code), error_excerpt(read_all(tmps[i].err)))
     end
     pictures[i] = read_all(tmps[i].out) or ""
   end
-  if i ~= #builds then return nil, "gnuplot: the shell running the processes stopped" end
+  if failure then return nil, failure end
   return pictures
 end
 
