@@ -154,6 +154,7 @@ typedef struct lfopc {
     int phase_steps;
     int noise_on;   /* deviation 13 applies (finite differences, ΔX > 0)  */
     double noise;   /* the last noise estimate of F (deviation 13)        */
+    double *sg, *sh; /* deviation 14: each constraint's scale (0: not yet) */
     vs_error *err;
     char limit_message[VS_ERROR_MSG_MAX];
 } lfopc;
@@ -170,6 +171,39 @@ static double weight(const lfopc *c, int j, double g)
     return (!c->o->literal && g > 0) ? c->mu : 0; /* deviation 6 */
 }
 
+/* The square of a constraint's scale (deviation 14; 1 while not yet set). */
+static double scale2(double s)
+{
+    return s > 0 ? s * s : 1;
+}
+
+/* Deviation 14: a constraint's scale is fixed when it first enters the
+ * penalty in a phase (an equality at once, an inequality at its first
+ * violated point), from its gradient there: 1/max(1, ‖∇c‖), so that μ·(s·c)²
+ * measures the violation as a distance. Fixing it where the term is still
+ * (nearly) zero keeps F one function along the trajectory, as the energy
+ * test needs. */
+static void fix_scales(lfopc *c, const vs_optim_point *pt)
+{
+    if (c->o->literal)
+        return;
+    for (int j = 0; j < c->r; j++)
+        if (!(c->sh[j] > 0))
+            c->sh[j] = 1 / fmax(1.0, vs_vec_norm(pt->dh + (size_t)j * c->n, c->n));
+    for (int j = 0; j < c->mb; j++)
+        if (!(c->sg[j] > 0) && pt->g[j] > 0 && isfinite(pt->g[j]))
+            c->sg[j] = 1 / fmax(1.0, vs_vec_norm(pt->dg + (size_t)j * c->n, c->n));
+}
+
+/* A new phase: every scale is fixed afresh (deviation 14). */
+static void reset_scales(lfopc *c)
+{
+    for (int j = 0; j < c->r; j++)
+        c->sh[j] = 0;
+    for (int j = 0; j < c->mb; j++)
+        c->sg[j] = 0;
+}
+
 /* F at pt and, into a, −∇F (pt must have gradients). */
 static double penalty(const lfopc *c, const vs_optim_point *pt, double *a)
 {
@@ -178,13 +212,13 @@ static double penalty(const lfopc *c, const vs_optim_point *pt, double *a)
     for (int i = 0; i < n; i++)
         a[i] = c->with_f ? -pt->df[i] : 0;
     for (int j = 0; j < c->r; j++) {
-        double h = pt->h[j];
-        F += c->mu * h * h;
+        double h = pt->h[j], w = c->mu * scale2(c->sh[j]);
+        F += w * h * h;
         for (int i = 0; i < n; i++)
-            a[i] -= 2 * c->mu * h * pt->dh[(size_t)j * n + i];
+            a[i] -= 2 * w * h * pt->dh[(size_t)j * n + i];
     }
     for (int j = 0; j < c->mb; j++) {
-        double g = pt->g[j], w = weight(c, j, g);
+        double g = pt->g[j], w = weight(c, j, g) * scale2(c->sg[j]);
         if (w == 0 || !isfinite(g))
             continue;
         F += w * g * g;
@@ -200,8 +234,10 @@ static vs_status evaluate(lfopc *c, const double *x, vs_optim_point *pt, stop_ki
 {
     vs_error e2;
     vs_status st = vs_optim_eval_point(&c->ev, x, 1, pt, &e2);
-    if (st == VS_OK)
+    if (st == VS_OK) {
+        fix_scales(c, pt);
         return VS_OK;
+    }
     if (c->ev.limit_hit) {
         snprintf(c->limit_message, sizeof c->limit_message, "%s", e2.message);
         *stop = STOP_LIMIT;
@@ -516,7 +552,7 @@ static vs_status lfop_trial(lfopc *c, lfop_work *w, double eps_x, lfop_state *ls
     if (st != VS_OK || *stop != STOP_NONE)
         return st;
     double dx = vs_vec_dist(w->trial.x, w->xk, n);
-    if (ann <= c->o->eps_g)
+    if (ann <= c->o->eps_g && (literal || Fn <= ls->Fbest)) /* deviation 15 */
         *stop = STOP_GRADIENT;
     else if (dx < eps_x &&
              (ls->accepted_step || literal || ls->interferences >= STUCK_INTERFERENCES))
@@ -738,6 +774,8 @@ static vs_status run_phase(lfopc *c, lfop_work *w, vs_optim_point *pt, double de
                            double eps_x, stop_kind *stop, int *restarts)
 {
     *stop = STOP_NONE;
+    reset_scales(c);
+    fix_scales(c, pt);
     vs_status st = phase_start(c, pt, stop);
     if (st == VS_OK && *stop == STOP_NONE)
         st = lfop(c, w, pt, delta, eps_x, stop, restarts);
@@ -857,11 +895,13 @@ vs_status vs_optim_lfopc(const vs_optim_problem *p, const double *x0, const vs_o
         return st;
     c.mb = c.ev.mb;
     c.active = calloc((size_t)(c.mb ? c.mb : 1), sizeof *c.active);
+    c.sg = calloc((size_t)(c.mb ? c.mb : 1), sizeof *c.sg);
+    c.sh = calloc((size_t)(c.r ? c.r : 1), sizeof *c.sh);
     lfop_work w;
     vs_optim_point pt;
     memset(&pt, 0, sizeof pt);
     int have_work = 0;
-    if (!c.active) {
+    if (!c.active || !c.sg || !c.sh) {
         st = vs_error_set(err, VS_ERR_MEMORY, "lfopc: out of memory");
         goto out;
     }
@@ -895,6 +935,8 @@ out:
         work_free(&w);
     vs_optim_point_free(&pt);
     free(c.active);
+    free(c.sg);
+    free(c.sh);
     vs_optim_eval_free(&c.ev);
     return st;
 }
