@@ -125,6 +125,20 @@
  *     callback is called with each record; non-zero stops the run. One
  *     phase summary (steps = iterations, restarts = rejected trials,
  *     delta = the final largest ρ_k).
+ * 10. Non-convex subproblems. When an inequality's model curves downwards
+ *     (a_j < 0, e.g. the outside of a sphere), y = 0 can be a saddle of the
+ *     subproblem: on HS33 the iterate (0, 0, 2) sits on the sphere
+ *     x1² + x2² + x3² = 4 with x2 = 0 at its bound, every function's
+ *     x2-derivative is zero there, and LFOPC started at y = 0 never moves
+ *     y2, although the model (and the problem: f falls as x2²/4 along the
+ *     sphere, so the point is a KKT point but not a minimum) decreases
+ *     along it. Such a subproblem is also solved from y = ±ALT_START·e_k
+ *     (inside the box; 2n more solves, no simulations), and an answer
+ *     replaces the first when it is at least as feasible (in the scaled
+ *     model, or within ALT_FEAS) and ALT_GAIN lower in the scaled model f.
+ *     Measured: HS33 (f = −4 → the published −4.586) and HS16 (from the
+ *     vertex (−0.5, 1/√2), f = 23.14, on to the published 0.25), 42 of 44
+ *     instead of 40; a convex subproblem is solved once, as before.
  */
 #include "optim_dynq.h"
 #include "optim_lfopc.h"
@@ -168,6 +182,9 @@
 #define RHO_MIN 1e-3     /* choice 8: move limits collapsed below RHO_MIN·eps_x */
 #define NONMONOTONE 8     /* choice 5 */
 #define DIAG_MIN_STEP 1e-3 /* choice 1 */
+#define ALT_START 0.5      /* choice 10: the other starts y = ±ALT_START·e_k   */
+#define ALT_FEAS 1e-6      /* ... an answer this feasible (scaled) or better   */
+#define ALT_GAIN 1e-4      /* ... and this much lower in the scaled model f    */
 
 
 typedef enum { STOP_NONE, STOP_STEP, STOP_RHO, STOP_FTOL, STOP_STALL, STOP_STEPS, STOP_LIMIT, STOP_USER } stop_kind;
@@ -352,6 +369,37 @@ static double diag_max(const dynq *q)
     return a;
 }
 
+/* One LFOPC solve of the subproblem sp from y0 into *sr (freed by the caller
+ * on success; on failure freed here and the error set). */
+static vs_status sub_solve(dynq *q, const vs_optim_problem *sp, const vs_optim_options *so,
+                           const double *y0, vs_optim_result *sr)
+{
+    vs_error e2 = {0};
+    /* LFOPC itself, not through the dispatcher: the subproblem is valid by
+     * construction (y0 inside its box) */
+    vs_status st = vs_optim_result_init(sr, sp, "lfopc", &e2);
+    if (st == VS_OK)
+        st = vs_optim_lfopc(sp, y0, so, sr, &e2);
+    if (st != VS_OK) {
+        vs_optim_result_free(sr);
+        return vs_error_set(q->err, st, "dynamic-q: subproblem at iteration %d: %s", q->step,
+                            e2.message);
+    }
+    return VS_OK;
+}
+
+/* Choice 10: a subproblem is non-convex when an inequality's model curves
+ * downwards (a_j < 0): its feasible set is then not convex, and y = 0 can
+ * be a saddle of the subproblem that a gradient method started there never
+ * leaves. */
+static int nonconvex(const dynq *q)
+{
+    for (int c = 1; c <= q->m; c++)
+        if (q->curv[c] < 0)
+            return 1;
+    return 0;
+}
+
 /* Build the box and the scales at the current iterate and solve the
  * subproblem; xt gets the trial point (clipped into the box), t the step's
  * extent max_k |d_k|/ρ_k, fpred the model's f at xt. */
@@ -410,16 +458,32 @@ static vs_status solve_subproblem(dynq *q, double *xt, double *t, double *fpred)
     so.end_point = 1; /* the subproblem's limit point (optim.h) */
     so.keep_history = 0;
     vs_optim_result sr;
-    vs_error e2 = {0};
-    /* LFOPC itself, not through the dispatcher: the subproblem is valid by
-     * construction (y0 = 0 inside its box) */
-    vs_status st = vs_optim_result_init(&sr, &sp, "lfopc", &e2);
-    if (st == VS_OK)
-        st = vs_optim_lfopc(&sp, q->y0, &so, &sr, &e2);
+    vs_status st = sub_solve(q, &sp, &so, q->y0, &sr);
+    if (st != VS_OK)
+        return st;
+    if (nonconvex(q)) /* choice 10 */
+        for (int k = 0; k < n && st == VS_OK; k++)
+            for (int sgn = -1; sgn <= 1 && st == VS_OK; sgn += 2) {
+                double yk = fmin(fmax(sgn * ALT_START, q->ylo[k]), q->yhi[k]);
+                if (fabs(yk) < 0.2 * ALT_START)
+                    continue;
+                q->y0[k] = yk;
+                vs_optim_result alt;
+                st = sub_solve(q, &sp, &so, q->y0, &alt);
+                q->y0[k] = 0;
+                if (st != VS_OK)
+                    break;
+                if (alt.max_violation <= fmax(sr.max_violation, ALT_FEAS) &&
+                    alt.f < sr.f - ALT_GAIN) {
+                    vs_optim_result_free(&sr);
+                    sr = alt;
+                } else {
+                    vs_optim_result_free(&alt);
+                }
+            }
     if (st != VS_OK) {
         vs_optim_result_free(&sr);
-        return vs_error_set(q->err, st, "dynamic-q: subproblem at iteration %d: %s", q->step,
-                            e2.message);
+        return st;
     }
     *t = 0;
     double quad = 0, lin = 0;
