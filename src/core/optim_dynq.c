@@ -132,13 +132,17 @@
  *     x2-derivative is zero there, and LFOPC started at y = 0 never moves
  *     y2, although the model (and the problem: f falls as x2²/4 along the
  *     sphere, so the point is a KKT point but not a minimum) decreases
- *     along it. Such a subproblem is also solved from y = ±ALT_START·e_k
- *     (inside the box; 2n more solves, no simulations), and an answer
- *     replaces the first when it is at least as feasible (in the scaled
- *     model, or within ALT_FEAS) and ALT_GAIN lower in the scaled model f.
- *     Measured: HS33 (f = −4 → the published −4.586) and HS16 (from the
- *     vertex (−0.5, 1/√2), f = 23.14, on to the published 0.25), 42 of 44
- *     instead of 40; a convex subproblem is solved once, as before.
+ *     along it. When such a subproblem's answer is a step below εx (the
+ *     run would stop), it is also solved from y = ±ALT_START·e_k (inside
+ *     the box; 2n more solves, no simulations), and an answer replaces the
+ *     first when it is at least as feasible (in the scaled model, or within
+ *     ALT_FEAS) and ALT_GAIN lower in the scaled model f. Measured: HS33
+ *     (f = −4 → the published −4.586) and HS16 (from the vertex
+ *     (−0.5, 1/√2), f = 23.14, on to the published 0.25), 42 of 44 instead
+ *     of 40. Only before a stop: tried at every non-convex subproblem, the
+ *     realistic seven-variable study took 552 simulations instead of 192
+ *     (the other answers, each a little lower in the model, changed the
+ *     path for the same optimum).
  */
 #include "optim_dynq.h"
 #include "optim_lfopc.h"
@@ -400,6 +404,18 @@ static int nonconvex(const dynq *q)
     return 0;
 }
 
+/* Choice 10: the subproblem's answer y is a step below eps_x (relative, as
+ * propose_trial tests it): the run would stop here. */
+static int short_step(const dynq *q, const double *y)
+{
+    double dd = 0;
+    for (int k = 0; k < q->n; k++) {
+        double d = isfinite(y[k]) ? q->rho[k] * y[k] : 0;
+        dd += d * d;
+    }
+    return sqrt(dd) / (1 + vs_vec_norm(q->cur.x, q->n)) < q->o->eps_x;
+}
+
 /* Build the box and the scales at the current iterate and solve the
  * subproblem; xt gets the trial point (clipped into the box), t the step's
  * extent max_k |d_k|/ρ_k, fpred the model's f at xt. */
@@ -461,7 +477,7 @@ static vs_status solve_subproblem(dynq *q, double *xt, double *t, double *fpred)
     vs_status st = sub_solve(q, &sp, &so, q->y0, &sr);
     if (st != VS_OK)
         return st;
-    if (nonconvex(q)) /* choice 10 */
+    if (nonconvex(q) && short_step(q, sr.x)) /* choice 10 */
         for (int k = 0; k < n && st == VS_OK; k++)
             for (int sgn = -1; sgn <= 1 && st == VS_OK; sgn += 2) {
                 double yk = fmin(fmax(sgn * ALT_START, q->ylo[k]), q->yhi[k]);

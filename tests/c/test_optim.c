@@ -3,10 +3,14 @@
  * (batch, backward step at the upper bound, floor), evaluation counting,
  * clean stops, history, and the error messages.
  *
- * LFOPC must pass every problem (docs/theory/optimisers.md's criterion) with forward
+ * LFOPC must pass every problem (docs/theory/optimisers.md's criterion:
+ * |f - f*| <= 1e-3 max(1, |f*|) with every constraint violated by less than
+ * 1e-3, f* the published optimum of hs_problems.h) with forward
  * differences and with analytic gradients where the problem has them,
- * except the "known hard" list below, each with its reason; the table and
- * the pass rate are printed. The NLopt peers run on the same problems:
+ * except the "known hard" list below, each with its reason and ending at
+ * its named point; the table, the pass rate and the count of problems
+ * solved with forward differences are printed and the count asserted
+ * (LFOPC_FD_SOLVED, DYNQ_FD_SOLVED). The NLopt peers run on the same problems:
  * they must run, and must pass the docs/theory/optimisers.md problems where the method
  * applies. */
 #include <float.h>
@@ -116,20 +120,24 @@ static outcome run(const hs_problem *pb, const char *method, int analytic,
     return out;
 }
 
-/* LFOPC failures allowed, each with its reason (printed, not asserted). */
+/* LFOPC failures allowed, each with its reason; each must end at the
+ * named point (f_alt, asserted), whose status test_hs_local_minima.c checks
+ * without the optimisers. (HS18, HS34 and HS100 were here as "slow" until
+ * the penalty scaled each constraint by its gradient: optim_lfopc.c,
+ * deviation 14.) */
 static const struct {
     int id;
     const char *why;
 } known_hard[] = {
-    {18, "slow: the minimum lies along the curved x1*x2 = 25 in an ill-conditioned (1:100) "
-         "penalty valley; phases 0 and 1 use their 1000 steps (passes with max_steps = 10000)"},
-    {20, "second local minimum f = 40.199 at x1 = -0.5, which nlopt.slsqp, ccsaq and cobyla "
-         "also reach from x0"},
-    {33, "second local minimum f = -4 at (0, 0, 2), which nlopt.slsqp and mma also reach"},
-    {34, "slow: sliding along the curved x2 = exp(x1), x3 = exp(x2) valley with f = -x1 "
-         "linear; 1000 steps per phase are not enough (passes with max_steps = 10000)"},
-    {100, "the slowly converging seven-variable problem of docs/theory/optimisers.md: x^6 and x^4 terms "
-          "and a curved active constraint (passes with max_steps = 10000)"},
+    {2, "second local minimum f = 4.941 at (-1.221, 1.5) on the bound (KKT, multiplier 1.82): "
+        "the trajectory falls into the valley x2 = x1^2 on the side of the start; nlopt.slsqp, "
+        "ccsaq, mma and bobyqa also end there"},
+    {20, "second local minimum f = 40.199 at the vertex (-0.5, sqrt(3)/2): x0 is moved onto the "
+         "bound x1 = -0.5 (f = 58.5), where df/dx1 > 0 holds it, and every feasible point with "
+         "x1 = 0 has f >= 76; nlopt.slsqp, ccsaq, mma and cobyla also end there"},
+    {33, "KKT point f = -4 at (0, 0, 2), not a minimum (f falls as x2^2/4 along the sphere), "
+         "but x0 = (0, 0, 3) lies on the plane x2 = 0 where every x2-derivative vanishes, and a "
+         "first-order trajectory never leaves it; nlopt.slsqp and mma also end there"},
     {0, NULL},
 };
 
@@ -147,11 +155,16 @@ static int core_problem(int id)
     return id == 1 || id == 2 || id == 3 || id == 4 || id == 5 || id == 6 || id == 21 || id == 35;
 }
 
+/* The HS problems LFOPC solves with forward differences and default
+ * options (issue 19: at least 42 of 44 was the target; 41 are solved, the
+ * other three are the points of known_hard). */
+#define LFOPC_FD_SOLVED 41
+
 static void test_hs_lfopc(void)
 {
     vs_optim_options o;
     vs_optim_options_default(&o);
-    int runs = 0, passes = 0, alts = 0;
+    int runs = 0, passes = 0, alts = 0, fd_passes = 0;
     printf("\nLFOPC (thesis defaults; forward differences FD, analytic gradients AN)\n");
     printf("%-6s %-3s %10s %12s %10s %6s  %s\n", "HS", "", "evals", "|f - f*|", "viol", "",
            "reason");
@@ -162,6 +175,7 @@ static void test_hs_lfopc(void)
             const char *hard = hard_reason(pb->id);
             runs++;
             passes += r.pass;
+            fd_passes += r.pass && !analytic;
             alts += r.alt;
             printf("HS%-4d %-3s %10ld %12.3e %10.2e %6s  %s%s%s\n", pb->id, analytic ? "AN" : "FD",
                    r.evaluations, r.error, r.violation,
@@ -169,25 +183,18 @@ static void test_hs_lfopc(void)
                    r.alt ? " [second local minimum]" : "",
                    (!r.pass && hard) ? " [known hard]" : "");
             CHECK(r.ok);
-            if (pb->id == 2) /* either minimum of HS2 is a correct answer (reported) */
-                CHECK(r.pass || r.alt);
-            else if (!hard)
+            if (!hard)
                 CHECK(r.pass);
-            else if (!r.pass && strstr(hard, "max_steps = 10000")) { /* the reason holds */
-                vs_optim_options slow = o;
-                slow.max_steps = 10000;
-                outcome r2 = run(pb, "lfopc", analytic, &slow);
-                printf("HS%-4d %-3s %10ld %12.3e %10.2e %6s  with max_steps = 10000\n", pb->id,
-                       analytic ? "AN" : "FD", r2.evaluations, r2.error, r2.violation,
-                       r2.pass ? "pass" : "FAIL");
-                CHECK(r2.pass);
-            } else if (!r.pass)
-                CHECK(r.alt); /* the second local minimum named in the reason */
+            else
+                CHECK(r.pass || r.alt); /* the point named in the reason */
         }
     }
     printf("LFOPC pass rate (thesis defaults, f* within 1e-3): %d / %d runs (%.0f%%), %d more at "
            "a known second local minimum\n",
            passes, runs, 100.0 * passes / runs, alts);
+    printf("LFOPC with forward differences: %d / %d HS problems solved (asserted >= %d)\n",
+           fd_passes, HS_COUNT, LFOPC_FD_SOLVED);
+    CHECK(fd_passes >= LFOPC_FD_SOLVED);
     for (int i = 0; known_hard[i].why; i++)
         printf("  known hard: HS%d — %s\n", known_hard[i].id, known_hard[i].why);
 }
@@ -419,15 +426,23 @@ static void test_errors(void)
     vs_optim_result_free(&res);
 }
 
-/* Dynamic-Q's failures on the HS problems with defaults, each with its reason. */
+/* Dynamic-Q's failures on the HS problems with defaults, each with its
+ * reason: both end at the named second local minimum (asserted; see
+ * known_hard above and test_hs_local_minima.c). (HS16 and HS33 were here
+ * until a non-convex subproblem was also solved from other starts:
+ * optim_dynq.c, choice 10.) */
 static const struct {
     int id;
     const char *why;
 } dynq_hard[] = {
-    {16, "second local minimum f = 23.14 at the vertex (-0.5, 1/sqrt 2), the point "
-         "nlopt.slsqp, ccsaq, mma and cobyla also reach"},
+    {2, "second local minimum f = 4.941 at (-1.221, 1.5), as LFOPC"},
+    {20, "second local minimum f = 40.199 at the vertex (-0.5, sqrt(3)/2), as LFOPC"},
     {0, NULL},
 };
+
+/* The HS problems Dynamic-Q solves with forward differences and defaults
+ * (issue 19's target: at least 42 of 44). */
+#define DYNQ_FD_SOLVED 42
 
 /* Dynamic-Q beside LFOPC, both with forward differences, on every problem:
  * the table (evaluations, error, pass) is printed; asserted: Dynamic-Q
@@ -453,12 +468,15 @@ static void test_hs_dynq(void)
         ev_dq += d.evaluations;
         ev_lf += l.evaluations;
         int core = core_problem(pb->id);
-        if (!d.pass && !d.alt && !strstr(d.reason, "max_steps")) {
-            int listed = 0; /* an unlisted failure must at least end by its own test */
+        if (pb->id == 1 || pb->id == 38) /* Rosenbrock, Wood/Colville: issue 19 */
+            CHECK(d.pass);
+        if (!d.pass) { /* a failure is listed and ends at the named point */
+            int listed = 0;
             for (int h = 0; dynq_hard[h].why; h++)
                 listed |= dynq_hard[h].id == pb->id;
             if (!listed)
                 printf("HS%d: dynamic-q failure not in dynq_hard\n", pb->id);
+            CHECK(listed && d.alt);
         }
         if (core) {
             n_core++;
@@ -474,6 +492,10 @@ static void test_hs_dynq(void)
     }
     printf("Dynamic-Q: %d / %d passed (LFOPC %d), %ld evaluations in all (LFOPC %ld)\n", passes,
            runs, lf_passes, ev_dq, ev_lf);
+    printf("Dynamic-Q with forward differences: %d / %d HS problems solved (asserted >= %d)\n",
+           passes, runs, DYNQ_FD_SOLVED);
+    CHECK(passes >= DYNQ_FD_SOLVED);
+    CHECK(lf_passes >= LFOPC_FD_SOLVED);
     printf("docs/theory/optimisers.md problems: Dynamic-Q %d / %d, LFOPC %d / %d; evaluations %ld against "
            "%ld; fewer on %d of %d\n",
            core_dq, n_core, core_lf, n_core, core_ev_dq, core_ev_lf, fewer, n_core);
