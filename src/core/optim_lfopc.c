@@ -97,6 +97,27 @@
  *     39 instead of 81 (F equal to 0.04 %); on the HS problems (relative
  *     step) it is off, so their results are unchanged. options.noise > 0
  *     gives the level, < 0 switches the test off.
+ * 14. Constraint scaling (fix_scales): each constraint enters P as
+ *     μ·(s_j·c_j)² with s_j = 1/max(1, ‖∇c_j‖), fixed in each phase where
+ *     c_j first enters the penalty (an equality at the phase's start, an
+ *     inequality at its first violated point, where its term is still
+ *     about zero, so F stays one function along the trajectory). The
+ *     penalty valley's curvature across c_j = 0 is 2μ‖∇c_j‖², and LFOP's
+ *     stable Δt and the step along the valley shrink with it: in the
+ *     collection's units HS18 (x1·x2 ≥ 25, ‖∇c‖ ≈ 16 at x*), HS34 (≈ 10)
+ *     and HS100 (≈ 96) made the valleys 250 to 9 000 times narrower than
+ *     a unit-gradient constraint's, and all three ran phases 0 and 1 to
+ *     their 1 000 steps (they passed with max_steps 3 000–5 000). Scaled,
+ *     the three pass with default options; 41 of the 44 HS problems with
+ *     forward differences instead of 38, in 68 401 evaluations instead of
+ *     121 721. Only gradients above 1 are scaled (s ≤ 1): a constraint
+ *     with a small gradient keeps its weight, and the vehicle layer's
+ *     constraints, already scaled by their limits, change little (the
+ *     realistic seven-variable study: 408 simulations instead of 1 416, F
+ *     0.5 % higher). Dynamic-Q's subproblems are scaled already (‖∇c̃‖ ≈ 1).
+ * 15. A trial point stops a phase on the gradient test only when it is the
+ *     best point of the phase: with 14 the first step of HS24 landed on the
+ *     plateau x2 = 0, where f ∝ x2³ has no gradient, above the start.
  * Also: the velocity is scaled down so that no step exceeds δ even when Δt
  * was just magnified (the literal order limits before magnifying). */
 #include "optim_lfopc.h"
