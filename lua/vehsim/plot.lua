@@ -9,6 +9,16 @@
 --   plot.set_program(path)            use another gnuplot (tests, odd installs)
 --   plot.program()                    the gnuplot that will run
 --
+-- The plot options (M.OPTIONS), the same family for every plot function
+-- (plot.xy, map, characteristic, route, run, operating_range, spectrum, frf,
+-- modes, ride_spectrum, tyre_sweep, tyre_spokes, tyre_spokes_run):
+--   title, xlabel, ylabel, xrange, yrange, logscale ("x" | "y" | "xy"), size,
+--   key, grid, commands, terminal, output (as plot.xy below). For pictures of
+--   several panels, ylabel and yrange may be lists, one per panel. A function's
+--   own labels and ranges are its defaults; the caller's options win, and the
+--   caller's commands come after the function's own. Any other option name is
+--   refused: plot.options(fn, opts, own) checks, plot.apply(spec, opts, fn) applies.
+--
 -- plot.xy{
 --   series  = { { x = {...}, y = {...}, title = "...", style = "lines",
 --                 color = "#1f77b4" | 3, width = 1.5, dash = 2, point = 7 }, ... },
@@ -19,6 +29,7 @@
 --   output   = function(text) end,  -- where text goes when file is nil (default io.write)
 --   title, xlabel, ylabel = "...",
 --   xrange, yrange = {a, b},  -- nil end = autoscale that end
+--   logscale = "x" | "y" | "xy",  -- logarithmic axes
 --   size     = {w, h},        -- pixels (png, svg), inches (pdf), characters (text)
 --   grid     = true,          -- default true
 --   key      = nil | false | "top left",   -- nil: shown when some series has a title
@@ -45,8 +56,10 @@
 --   a symbolic link stays a link, a FIFO or device is written, not replaced).
 -- * The output directory must already exist (we do not create it): a typo in
 --   a path should be an error naming the directory, not a new directory.
--- * Terminals run "noenhanced": labels such as "x_1" or "m/s^2" print as
---   written instead of turning into sub/superscripts.
+-- * Terminals run "noenhanced" with "set encoding utf8": labels such as
+--   "x_1" print as written instead of turning into sub/superscripts, and
+--   units are UTF-8 text (m/s², °; vehsim.channels.unit_text), which the
+--   pngcairo, svg, pdfcairo and dumb terminals all print.
 -- * Errors in arguments and gnuplot failures are raised at the caller's line
 --   (error level 2 from the public function), prefixed with the function name.
 local G = require "vehsim.gnuplot"
@@ -78,6 +91,65 @@ local function public(name, fn)
     if getmetatable(err) == PlotError then util.fail("%s: %s", name, err.msg) end
     error(err, 0)
   end
+end
+
+---------------------------------------------------------------------------
+-- The plot options: one family for every plot function.
+---------------------------------------------------------------------------
+M.OPTIONS = { "title", "xlabel", "ylabel", "xrange", "yrange", "logscale", "size", "key", "grid",
+              "commands", "terminal", "output" }
+
+-- opts (nil or a table) of plot function `fn`, whose own options are the list
+-- `own`: every name must be in the family or in `own`. Returns opts or {}.
+function M.options(fn, opts, own)
+  if opts == nil then return {} end
+  if type(opts) ~= "table" then util.fail("%s: options must be a table, got %s", fn, type(opts)) end
+  local known = {}
+  for _, k in ipairs(M.OPTIONS) do known[k] = true end
+  for _, k in ipairs(own or {}) do known[k] = true end
+  for k in pairs(opts) do
+    if not known[k] then
+      local names = {}
+      for name in pairs(known) do names[#names + 1] = name end
+      util.unknown_option(fn, k, names)
+    end
+  end
+  return opts
+end
+
+-- A list of panels' values (ylabel, yrange) or one value for all panels.
+local function per_panel(v, i, is_list)
+  if is_list(v) then return v[i] end
+  return v
+end
+
+local function is_label_list(v) return type(v) == "table" end
+local function is_range_list(v) return type(v) == "table" and type(v[1]) == "table" end
+
+-- The function's plot.xy spec with the caller's family options on it (the
+-- caller's win; commands are appended to the function's own). Returns spec;
+-- errors are fn's.
+function M.apply(spec, opts, fn)
+  for _, k in ipairs(M.OPTIONS) do
+    local v = opts[k]
+    if v ~= nil then
+      if k == "commands" then
+        if type(v) ~= "table" then util.fail("%s: commands must be a table of strings", fn) end
+        local all = { table.unpack(spec.commands or {}) }
+        for _, c in ipairs(v) do all[#all + 1] = c end
+        spec.commands = all
+      elseif spec.panels and (k == "ylabel" or k == "yrange") then
+        local is_list = k == "ylabel" and is_label_list or is_range_list
+        if is_list(v) and #v ~= #spec.panels then
+          util.fail("%s: %s: give one value or a list of %d (one per panel), got %d", fn, k, #spec.panels, #v)
+        end
+        for i, panel in ipairs(spec.panels) do panel[k] = per_panel(v, i, is_list) end
+      else
+        spec[k] = v
+      end
+    end
+  end
+  return spec
 end
 
 ---------------------------------------------------------------------------
@@ -277,6 +349,7 @@ local function script(spec, panels, term_line, graphics, output)
           num(x), num(x), graphics and "1.5" or "1")
     end
   end
+  if spec.logscale then add("set logscale %s", spec.logscale) end
   for _, cmd in ipairs(spec.commands or {}) do add(cmd) end
 
   local multi = #panels > 1
@@ -331,8 +404,19 @@ end
 ---------------------------------------------------------------------------
 -- plot.xy
 ---------------------------------------------------------------------------
+local XY_FIELDS = { "series", "panels", "file", "vlines", "zeroaxis" }
+local LOGSCALE = { x = true, y = true, xy = true, yx = true }
+
+local function check_logscale(v)
+  if v ~= nil and not LOGSCALE[v] then
+    fail("logscale must be \"x\", \"y\" or \"xy\", got %s", tostring(v))
+  end
+end
+
 local function xy(spec)
   if type(spec) ~= "table" then fail("expects a table of options") end
+  M.options("vs.plot.xy", spec, XY_FIELDS)
+  check_logscale(spec.logscale)
   if spec.file ~= nil and type(spec.file) ~= "string" then fail("file must be a string (or nil for text)") end
   if spec.output ~= nil and type(spec.output) ~= "function" then fail("output must be a function(text)") end
   for _, f in ipairs { "title", "xlabel", "ylabel" } do check_string(spec[f], f) end
@@ -415,13 +499,67 @@ M.xy = public("vs.plot.xy", xy)
 
 ---------------------------------------------------------------------------
 -- plot.map{ x = {...}, y = {...}, z = { {z at (x[i], y[j])}: z[j][i] }, file =,
---           title =, xlabel =, ylabel =, zlabel =, contours = true,
---           paths = { { x = {...}, y = {...}, title = "LFOPC" }, ... }, size = }
+--           zlabel =, contours = true, paths = { { x = {...}, y = {...}, title = "LFOPC" }, ... },
+--           center = nil, better = "above", and the plot options (title, xlabel, ...) }
 -- A heat map of z over a grid (gnuplot pm3d seen from above) with contour
 -- lines and optional paths drawn on it (an optimiser's trajectory).
+-- Colours: with `center` (the value meaning "no change", e.g. 0 % improvement)
+-- a diverging palette, neutral grey-white exactly at center, blue on the
+-- `better` side ("above": z > center is better; "below": z < center), red on
+-- the other, each side saturating at its own extreme; without it a
+-- sequential palette (viridis). The colour range and the axes are the grid's
+-- own (the center included): a path that leaves the grid is clipped at its
+-- edge and never stretches the colours or the axes; xrange, yrange override.
 ---------------------------------------------------------------------------
-local function map(spec)
+local MAP_FIELDS = { "x", "y", "z", "file", "zlabel", "contours", "paths", "center", "better" }
+local BETTER, WORSE, NEUTRAL = "#2166ac", "#b2182b", "#f7f7f7"   -- ColorBrewer RdBu ends and middle
+local PATH_STYLES = { "lc rgb 'black' lw 2 pt 7 ps 0.7", "lc rgb '#00a000' lw 2 pt 5 ps 0.7",
+                      "lc rgb '#9900cc' lw 2 pt 9 ps 0.7" }
+
+-- The finite extremes of z (a failed point, NaN or ±inf, is left out).
+local function z_extent(z)
+  local lo, hi = math.huge, -math.huge
+  for _, row in ipairs(z) do
+    for _, v in ipairs(row) do
+      if type(v) ~= "number" then fail("z holds a %s (numbers only)", type(v)) end
+      if v == v and v > -math.huge and v < math.huge then lo, hi = math.min(lo, v), math.max(hi, v) end
+    end
+  end
+  if lo > hi then fail("z holds no finite value") end
+  return lo, hi
+end
+
+-- The palette line and the colour range [lo, hi].
+local function palette(spec, lo, hi)
+  local c = spec.center
+  if c == nil then
+    if lo == hi then lo, hi = lo - 0.5, hi + 0.5 end
+    return "set palette defined (0 '#440154', 0.25 '#3b528b', 0.5 '#21918c', 0.75 '#5ec962', 1 '#fde725')", lo, hi
+  end
+  if type(c) ~= "number" or c ~= c or c == math.huge or c == -math.huge then
+    fail("center must be a finite number, got %s", tostring(c))
+  end
+  local better = spec.better or "above"
+  if better ~= "above" and better ~= "below" then
+    fail("better must be \"above\" or \"below\" (the side of center that is better), got %s", tostring(better))
+  end
+  lo, hi = math.min(lo, c), math.max(hi, c)
+  local low, high = WORSE, BETTER
+  if better == "below" then low, high = BETTER, WORSE end
+  local stops = {}
+  if lo < c then stops[#stops + 1] = string.format("%s '%s'", num(lo), low) end
+  stops[#stops + 1] = string.format("%s '%s'", num(c), NEUTRAL)
+  if hi > c then stops[#stops + 1] = string.format("%s '%s'", num(hi), high) end
+  if #stops == 1 then -- z is center everywhere: all neutral
+    lo, hi = c - 1, c + 1
+    stops = { string.format("%s '%s'", num(lo), NEUTRAL), string.format("%s '%s'", num(hi), NEUTRAL) }
+  end
+  return "set palette defined (" .. table.concat(stops, ", ") .. ")", lo, hi
+end
+
+local function check_map(spec)
   if type(spec) ~= "table" then fail("expects a table of options") end
+  M.options("vs.plot.map", spec, MAP_FIELDS)
   if type(spec.file) ~= "string" then fail("file must be a path (.png, .svg, .pdf)") end
   local x, y, z = spec.x, spec.y, spec.z
   if type(x) ~= "table" or #x < 2 or type(y) ~= "table" or #y < 2 then fail("x and y need at least 2 values each") end
@@ -430,8 +568,29 @@ local function map(spec)
     if type(z[j]) ~= "table" or #z[j] ~= #x then fail("z[%d] must hold one value per x value (%d)", j, #x) end
   end
   for _, f in ipairs { "title", "xlabel", "ylabel", "zlabel" } do check_string(spec[f], f) end
+  check_range(spec.xrange, "xrange")
+  check_range(spec.yrange, "yrange")
+  check_logscale(spec.logscale)
+  if spec.commands ~= nil and type(spec.commands) ~= "table" then fail("commands must be a table of strings") end
+  for i, c in ipairs(spec.commands or {}) do
+    if type(c) ~= "string" then fail("commands[%d] is not a string", i) end
+  end
+  if spec.paths ~= nil and type(spec.paths) ~= "table" then fail("paths must be a list of {x =, y =}") end
+  for p, path in ipairs(spec.paths or {}) do
+    if type(path) ~= "table" or type(path.x) ~= "table" or type(path.y) ~= "table" or #path.x ~= #path.y then
+      fail("paths[%d] must be {x = {...}, y = {...}} of equal lengths", p)
+    end
+    check_string(path.title, string.format("paths[%d].title", p))
+  end
+end
+
+local function map(spec)
+  check_map(spec)
+  local x, y, z = spec.x, spec.y, spec.z
   local kind, term_line = terminal_for(spec)
   if kind == "dumb" then fail("a map needs a graphics file (.png, .svg or .pdf)") end
+  local zlo, zhi = z_extent(z)
+  local palette_line, cblo, cbhi = palette(spec, zlo, zhi)
   local L = {}
   local function add(fmt, ...) L[#L + 1] = select("#", ...) > 0 and string.format(fmt, ...) or fmt end
   add(term_line)
@@ -445,7 +604,7 @@ local function map(spec)
   add("EOD")
   for p, path in ipairs(spec.paths or {}) do
     add("$path%d << EOD", p)
-    for k = 1, #path.x do add("%s %s 0", num(path.x[k]), num(path.y[k])) end
+    for k = 1, #path.x do add("%s %s %s", num(path.x[k]), num(path.y[k]), num(cblo)) end
     add("EOD")
   end
   if spec.title then add("set title %s", quote(spec.title)) end
@@ -454,26 +613,36 @@ local function map(spec)
   if spec.zlabel then add("set cblabel %s offset 1.5,0", quote(spec.zlabel)) end
   add("set view map")
   add("set pm3d at b interpolate 4,4")
-  add("set palette rgbformulae 33,13,10")
-  add("set autoscale xfix")
-  add("set autoscale yfix")
+  add(palette_line)
+  add("set cbrange [%s:%s]", num(cblo), num(cbhi))
+  add("set zrange [%s:%s]", num(cblo), num(cbhi))
+  -- the grid's extent (paths beyond it are clipped, not drawn outside)
+  local function extent(v) return { math.min(v[1], v[#v]), math.max(v[1], v[#v]) } end
+  add("set xrange %s", range_text(spec.xrange or extent(x)))
+  add("set yrange %s", range_text(spec.yrange or extent(y)))
+  if spec.logscale then add("set logscale %s", spec.logscale) end
+  if spec.grid then add("set grid front lc rgb '#808080'") end
   add("set bmargin 5")
-  add("set key at screen 0.45, 0.07 center horizontal maxrows 1 noautotitle")
+  local key = spec.key
+  if key == nil or key == true then
+    add("set key at screen 0.45, 0.07 center horizontal maxrows 1 noautotitle")
+  else
+    add(key_text(key, true, "key"))
+  end
   if spec.contours ~= false then
     add("set contour base")
     add("set cntrparam levels 12")
     add("set cntrlabel onecolor")
   end
   add("unset surface")
+  for _, cmd in ipairs(spec.commands or {}) do add(cmd) end
   local plots = { "$grid using 1:2:3 with pm3d notitle" }
   if spec.contours ~= false then
     plots[#plots + 1] = "$grid using 1:2:3 with lines nosurface lc rgb '#303030' notitle"
   end
-  local styles = { "lc rgb 'black' lw 2 pt 7 ps 0.7", "lc rgb '#ff00ff' lw 2 pt 5 ps 0.7",
-                   "lc rgb '#ffffff' lw 2 pt 9 ps 0.7" }
   for p, path in ipairs(spec.paths or {}) do
     plots[#plots + 1] = string.format("$path%d using 1:2:3 with linespoints nocontour %s title %s", p,
-                                      styles[(p - 1) % #styles + 1], quote(path.title or ("path " .. p)))
+                                      PATH_STYLES[(p - 1) % #PATH_STYLES + 1], quote(path.title or ("path " .. p)))
   end
   add("set surface")
   add("splot " .. table.concat(plots, ", \\\n  "))
@@ -510,31 +679,49 @@ local function objects(arg, kind, what, titles)
   return list
 end
 
-local function check_opts(opts)
-  if opts ~= nil and type(opts) ~= "table" then fail("opts must be a table") end
-  return opts or {}
-end
-
--- Options passed straight on to plot.xy.
-local PASSED = { "title", "xrange", "yrange", "size", "grid", "key", "terminal", "output", "commands" }
-local function base_spec(file, opts, xlabel, ylabel)
-  local spec = { file = file, xlabel = opts.xlabel or xlabel, ylabel = opts.ylabel or ylabel }
-  for _, k in ipairs(PASSED) do spec[k] = opts[k] end
-  return spec
+-- The function's plot.xy spec: its default labels, the caller's plot options on them.
+local function base_spec(fn, file, opts, xlabel, ylabel)
+  return M.apply({ file = file, xlabel = xlabel, ylabel = ylabel }, opts, fn)
 end
 
 ---------------------------------------------------------------------------
 -- plot.characteristic(ch | {ch, ...} | {{ch, title=}, ...}, file, opts)
---   opts: rate = true (plot the slope dF/dx, N/m, instead of the force),
+--   opts: kind = "spring" | "damper" | "bumpstop" | "tyre" | "tyre_damping"
+--         (what the characteristic is: names the axes, a damper's against
+--         its rate in m/s; nil: "deflection (m) or rate (m/s)"),
+--         rate = true (plot the slope dF/dx, N/m or N·s/m, instead of the force),
 --         titles = {...} for a list, margin = 0.1 (extra span beyond
---         [x1, x6] as a fraction of it), title, xlabel, ylabel, and the
---         plot.xy options title/xrange/yrange/size/grid/key/terminal/output.
+--         [x1, x6] as a fraction of it), and the plot options.
 -- The curve is piecewise linear with breaks at x2, x3, 0, x4, x5, so those
 -- points plus the two ends are exact; the breaks are drawn as dots and the
 -- prescribed range [x1, x6] as dashed vertical lines.
 ---------------------------------------------------------------------------
+
+-- What a characteristic's axes are, per component (also vs.plot.operating_range's):
+-- the abscissa's words and unit, the force's words, the slope's unit.
+M.COMPONENTS = {
+  spring = { what = "spring", x = "deflection", unit = "m", force = "spring force", slope = "N/m" },
+  bumpstop = { what = "bump stop", x = "deflection", unit = "m", force = "bump stop force", slope = "N/m" },
+  damper = { what = "damper", x = "rate", unit = "m/s", force = "damper force", slope = "N·s/m" },
+  tyre = { what = "tyre", x = "deflection", unit = "m", force = "tyre force", slope = "N/m" },
+  tyre_damping = { what = "tyre damping", x = "deflection rate", unit = "m/s", force = "tyre damping force",
+                   slope = "N·s/m" },
+}
+local COMPONENT_NAMES = { "spring", "damper", "bumpstop", "tyre", "tyre_damping" }
+
+-- The component's axis words, or an error naming the kinds.
+function M.component(kind)
+  local c = M.COMPONENTS[kind]
+  if not c then
+    fail("kind must be %s, got %s", table.concat(COMPONENT_NAMES, ", "), tostring(kind))
+  end
+  return c
+end
+
+local CHARACTERISTIC_OPTIONS = { "kind", "rate", "titles", "margin" }
+
 local function characteristic(chs, file, opts)
-  opts = check_opts(opts)
+  opts = M.options("vs.plot.characteristic", opts, CHARACTERISTIC_OPTIONS)
   local list = objects(chs, "vehsim.characteristic", "characteristic", opts.titles)
   local margin = opts.margin or 0.1
   if type(margin) ~= "number" or margin < 0 then fail("opts.margin must be a number >= 0") end
@@ -568,7 +755,15 @@ local function characteristic(chs, file, opts)
     end
   end
 
-  local spec = base_spec(file, opts, "deflection (m)", opts.rate and "rate (N/m)" or "force (N)")
+  local xlabel = "deflection (m) or rate (m/s)"
+  local ylabel = opts.rate and "slope dF/dx (N/m or N·s/m)" or "force (N)"
+  if opts.kind ~= nil then
+    local c = M.component(opts.kind)
+    xlabel = string.format("%s %s (%s)", c.what, c.x, c.unit)
+    ylabel = opts.rate and string.format("%s slope dF/d%s (%s)", c.what, c.x == "deflection" and "x" or "v", c.slope)
+             or string.format("%s (N)", c.force)
+  end
+  local spec = base_spec("vs.plot.characteristic", file, opts, xlabel, ylabel)
   spec.series, spec.vlines, spec.zeroaxis = series, marks, true
   return xy(spec)
 end
@@ -646,7 +841,13 @@ end
 -- The points plot.route draws for one route: xs, ys over [from, to]
 -- (default the whole route), at most max_points of them.
 local function route_samples(rt, opts)
-  opts = check_opts(opts)
+  if opts ~= nil and type(opts) ~= "table" then fail("opts must be a table") end
+  opts = opts or {}
+  for k in pairs(opts) do
+    if k ~= "from" and k ~= "to" and k ~= "max_points" then
+      util.unknown_option("vs.plot.route_samples", k, { "from", "to", "max_points" })
+    end
+  end
   if not util.is(rt, "route") then fail("rt must be a vehsim.route") end
   local max_points = opts.max_points or 4000
   if math.type(max_points) ~= "integer" or max_points < 10 then
@@ -666,16 +867,18 @@ end
 
 M.route_samples = public("vs.plot.route_samples", route_samples)
 
+local ROUTE_OPTIONS = { "from", "to", "max_points", "titles" }
+
 local function route(rts, file, opts)
-  opts = check_opts(opts)
+  opts = M.options("vs.plot.route", opts, ROUTE_OPTIONS)
   local list = objects(rts, "vehsim.route", "route", opts.titles)
   local series = {}
   for _, item in ipairs(list) do
-    local xs, ys = route_samples(item.obj, opts)
+    local xs, ys = route_samples(item.obj, { from = opts.from, to = opts.to, max_points = opts.max_points })
     series[#series + 1] = { x = xs, y = ys, title = item.title }
   end
 
-  local spec = base_spec(file, opts, "distance (m)", "height (m)")
+  local spec = base_spec("vs.plot.route", file, opts, "distance (m)", "height (m)")
   spec.series = series
   if not spec.xrange and (opts.from or opts.to) then spec.xrange = { opts.from, opts.to } end
   return xy(spec)

@@ -4,32 +4,25 @@
 --   channels: a name or a list of names; each gets its own panel (stacked,
 --   sharing the time axis) unless opts.overlay = true puts them on one axis.
 --   Several runs draw over each other in every panel (baseline vs other).
---   opts: title, from, to (s), size, titles, and plot.xy's options.
--- Axis labels carry the channel's units (m, m/s, m/s², rad..., N).
+--   opts: overlay, from, to (s), titles, and the plot options (vs.plot.OPTIONS;
+--   for panels ylabel and yrange may be lists, one per panel).
+-- Axis labels name the channel and its unit: "CG vertical acceleration (m/s²)"
+-- (vehsim.channels, the one table of channel names and units).
 local plot = require "vehsim.plot"
+local channels_table = require "vehsim.channels"
 local util = require "vehsim.util"
 local fail = util.fail
 
 local M = {} -- composed into vs.plot by init.lua
 
--- Units from the channel name's last part.
-local UNITS = {
-  z = "m", vz = "m/s", az = "m/s^2", angle = "rad", acc = "rad/s^2",
-  deflection = "m", tyre_deflection = "m", tyre_rate = "m/s", force = "N",
-  spring_force = "N", damper_force = "N", bumpstop_force = "N", time = "s",
-  force_angle = "rad", area_factor = "1",
-}
-
 local function unit(name)
   if type(name) ~= "string" then fail("vs.plot.channel_unit: a channel name must be a string, got %s", type(name)) end
-  local object, quantity = name:match "^(.-)%.([%w_]+)$"
-  if quantity == "rate" then return object == "pitch" and "rad/s" or "m/s" end
-  return UNITS[quantity or name] or ""
+  return channels_table.unit(name)
 end
 
 local function label(name)
-  local u = unit(name)
-  return u ~= "" and string.format("%s (%s)", name, u) or name
+  if type(name) ~= "string" then fail("vs.plot.channel_label: a channel name must be a string, got %s", type(name)) end
+  return channels_table.label(name)
 end
 
 local function runs_of(arg, titles)
@@ -51,8 +44,10 @@ local function window(run, name, from, to)
   return ts, ys
 end
 
+local RUN_OPTIONS = { "overlay", "from", "to", "titles" }
+
 function M.run(runs, channels, file, opts)
-  opts = opts or {}
+  opts = plot.options("vs.plot.run", opts, RUN_OPTIONS)
   local list = runs_of(runs, opts.titles)
   if type(channels) == "string" then channels = { channels } end
   if type(channels) ~= "table" or #channels == 0 then
@@ -62,26 +57,38 @@ function M.run(runs, channels, file, opts)
     local series = {}
     for i, item in ipairs(list) do
       local t, y = window(item.run, name, opts.from, opts.to)
-      series[i] = { x = t, y = y, title = (#list > 1 or opts.overlay) and
-                    (opts.overlay and (#list > 1 and name .. " " .. item.title or name) or item.title) or nil }
+      local title
+      if opts.overlay then
+        title = #list > 1 and (channels_table.name(name) .. " " .. item.title) or channels_table.name(name)
+      elseif #list > 1 then
+        title = item.title
+      end
+      series[i] = { x = t, y = y, title = title }
     end
     return series
   end
-  local spec = { file = file, title = opts.title, xlabel = "time (s)", size = opts.size,
-                 terminal = opts.terminal, output = opts.output }
+  local spec = { file = file, xlabel = "time (s)" }
   if opts.overlay or #channels == 1 then
     spec.series = {}
+    local units = {}
     for _, name in ipairs(channels) do
       for _, s in ipairs(series_for(name)) do spec.series[#spec.series + 1] = s end
+      units[channels_table.unit(name)] = true
     end
-    spec.ylabel = #channels == 1 and label(channels[1]) or opts.ylabel
+    if #channels == 1 then
+      spec.ylabel = label(channels[1])
+    elseif next(units, next(units)) == nil then -- one unit for all: name it
+      local u = next(units)
+      spec.ylabel = u ~= "" and u ~= "1" and string.format("(%s)", channels_table.unit_text(u)) or nil
+    end
   else
     spec.panels = {}
     for i, name in ipairs(channels) do spec.panels[i] = { series = series_for(name), ylabel = label(name) } end
-    spec.size = spec.size or { 900, math.max(400, 220 * #channels) }
+    spec.size = { 900, math.max(400, 220 * #channels) }
   end
-  return plot.xy(spec)
+  return plot.xy(plot.apply(spec, opts, "vs.plot.run"))
 end
 
 M.channel_unit = unit
+M.channel_label = label
 return M

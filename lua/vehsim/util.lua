@@ -24,6 +24,10 @@
 -- util.type_name(x)            "vehsim.run" for vehsim's objects, else type(x)
 -- util.window(t, y, t0, t1)    the samples y[k] (and times t[k]) with t0 <= t[k] <= t1,
 --                              either bound nil for none (y and t themselves when both are)
+-- util.closest(key, names)     the name in the list `names` nearest to key (edit distance,
+--                              case ignored) when near enough to be a typo, else nil
+-- util.unknown_option(fn, key, names)  raise "fn: unknown option 'key' (did you mean
+--                              'name'?; options: a, b, ...)", class "input", field key
 --
 -- An error value (src/lua/vs_lua.c builds them, for the C bindings and for
 -- this file alike) is a table { class, message, file, line, field } whose
@@ -112,6 +116,41 @@ function M.window(t, y, t0, t1)
     if (not t0 or t[k] >= t0) and (not t1 or t[k] <= t1) then ys[#ys + 1], ts[#ts + 1] = y[k], t[k] end
   end
   return ys, ts
+end
+
+-- Levenshtein distance, for "did you mean".
+local function distance(a, b)
+  local prev = {}
+  for j = 0, #b do prev[j] = j end
+  for i = 1, #a do
+    local cur = { [0] = i }
+    for j = 1, #b do
+      local cost = a:sub(i, i) == b:sub(j, j) and 0 or 1
+      cur[j] = math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
+    end
+    prev = cur
+  end
+  return prev[#b]
+end
+
+function M.closest(key, names)
+  if type(key) ~= "string" or #key > core.key_compared_max then return nil end -- longer: no name is near
+  local best, best_d
+  for _, name in ipairs(names) do
+    local d = distance(key:lower(), name)
+    if not best_d or d < best_d then best, best_d = name, d end
+  end
+  if best_d and best_d <= math.max(2, #key // 3) then return best end
+  return nil
+end
+
+function M.unknown_option(fn, key, names)
+  local list = { table.unpack(names) }
+  table.sort(list)
+  local near = M.closest(key, list)
+  M.fail_as("input", type(key) == "string" and key or nil, "%s: unknown option '%s' (%soptions: %s)", fn,
+            type(key) == "string" and core.key_shown(key) or tostring(key),
+            near and string.format("did you mean '%s'?; ", near) or "", table.concat(list, ", "))
 end
 
 return M

@@ -104,20 +104,6 @@ local function join(path, key)
   return path == "" and key or path .. "." .. key
 end
 
-local function distance(a, b) -- Levenshtein, for "did you mean"
-  local prev = {}
-  for j = 0, #b do prev[j] = j end
-  for i = 1, #a do
-    local cur = { [0] = i }
-    for j = 1, #b do
-      local cost = a:sub(i, i) == b:sub(j, j) and 0 or 1
-      cur[j] = math.min(prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + cost)
-    end
-    prev = cur
-  end
-  return prev[#b]
-end
-
 local function sorted_keys(t)
   local keys = {}
   for k in pairs(t) do keys[#keys + 1] = k end
@@ -128,16 +114,8 @@ end
 -- " (did you mean damper?)" or " (fields: ...)"
 local function suggestion(key, allowed)
   local names = sorted_keys(allowed)
-  if type(key) == "string" and #key <= core.key_compared_max then -- longer: no name is near
-    local best, best_d
-    for _, name in ipairs(names) do
-      local d = distance(key:lower(), name)
-      if not best_d or d < best_d then best, best_d = name, d end
-    end
-    if best_d and best_d <= math.max(2, #key // 3) then
-      return string.format(" (did you mean %s?)", best)
-    end
-  end
+  local best = util.closest(key, names)
+  if best then return string.format(" (did you mean %s?)", best) end
   return " (fields: " .. table.concat(names, ", ") .. ")"
 end
 
