@@ -15,30 +15,30 @@
 --            of the output instants beyond [x1, x6], channel = name }
 --   opts: histogram = true (a second panel: the share of time spent at each deflection),
 --         bins = 40, t0, t1 (s, window of the run), margin = 0.1 (extra span beyond the
---         prescribed range or the used range), title, size and plot.xy's options.
+--         prescribed range or the used range), and the plot options (vs.plot.OPTIONS).
+--   The axes are named as vs.plot.characteristic's with kind = component: a damper's
+--   force against its rate (m/s), a spring's against its deflection (m).
 --
 -- plot.spectrum(run, channel, file, opts) -> file, spectrum
 --   The frequency content of a channel, via vs.spectrum (the ride-comfort module):
 --   opts.kind = "amplitude" (default; unit of the channel) | "psd" (unit²/Hz, Welch);
---   opts.log = true (both axes logarithmic) or logx / logy; t0, t1 (s); fmax (Hz, default
---   min(50 Hz, Nyquist)); spectrum = { ... } passed on to vs.spectrum.amplitude/psd;
---   several channels (a list) draw over each other; title, size and plot.xy's options.
+--   opts.log = true (both axes logarithmic, as logscale = "xy") or logx / logy; t0, t1 (s);
+--   fmax (Hz, default min(50 Hz, Nyquist)); spectrum = { ... } passed on to
+--   vs.spectrum.amplitude/psd; several channels (a list) draw over each other; and the
+--   plot options (vs.plot.OPTIONS). Points at f = 0 or value <= 0 are left out of a log axis.
 --   Errors when vs.spectrum is not available.
 local plot = require "vehsim.plot"
 local util = require "vehsim.util"
 local spectra = require("vehsim.comfort").spectrum -- vs.spectrum
-local channel_unit = require("vehsim.plot_run").channel_unit
+local channels = require "vehsim.channels"
 
 local M = {} -- composed into vs.plot by init.lua
 
-local COMPONENTS = {
-  spring = { what = "spring", channel = "axle%d.deflection", kind = "deflection", unit = "m" },
-  bumpstop = { what = "bump stop", channel = "axle%d.deflection", kind = "deflection", unit = "m" },
-  damper = { what = "damper", channel = "axle%d.rate", kind = "deflection rate", unit = "m/s" },
-  tyre = { what = "tyre", channel = "wheel%d.tyre_deflection", kind = "deflection", unit = "m" },
-  tyre_damping = { what = "tyre damping", channel = "wheel%d.tyre_rate", kind = "deflection rate", unit = "m/s" },
+-- The run's channel whose value is the component's deflection (or rate).
+local CHANNELS = {
+  spring = "axle%d.deflection", bumpstop = "axle%d.deflection", damper = "axle%d.rate",
+  tyre = "wheel%d.tyre_deflection", tyre_damping = "wheel%d.tyre_rate",
 }
-
 
 -- The samples of `name` within [t0, t1].
 local function window(run, name, t0, t1)
@@ -46,10 +46,11 @@ local function window(run, name, t0, t1)
 end
 
 local function component_of(run, axle, component)
-  local c = COMPONENTS[component]
+  local c = plot.COMPONENTS[component]
   if not c then
     util.fail("component must be spring, damper, bumpstop, tyre or tyre_damping, got %s", tostring(component))
   end
+  c = setmetatable({ channel = CHANNELS[component] }, { __index = c })
   local v = run:vehicle()
   if math.type(axle) ~= "integer" or axle < 1 or axle > #v.axles then
     util.fail("axle must be 1..%d, got %s", #v.axles, tostring(axle))
@@ -67,10 +68,11 @@ end
 
 local function fmt(v) return string.format("%.4g", v) end
 
+local RANGE_OPTIONS = { "histogram", "bins", "t0", "t1", "margin" }
+
 local function operating_range(run, axle, component, file, opts)
   if not util.is(run, "run") then util.fail("run must be a simulation run") end
-  opts = opts or {}
-  if type(opts) ~= "table" then util.fail("opts must be a table") end
+  opts = plot.options("vs.plot.operating_range", opts, RANGE_OPTIONS)
   local c, ch, ratio, initial = component_of(run, axle, component)
   local name = c.channel:format(axle)
   local raw = window(run, name, opts.t0, opts.t1)
@@ -107,7 +109,7 @@ local function operating_range(run, axle, component, file, opts)
   end
   part[#part + 1] = hi
   local ends = { lo, hi }
-  local xlabel = string.format("%s %s (m%s)", c.what, c.kind, c.kind == "deflection" and "" or "/s")
+  local xlabel = string.format("%s %s (%s)", c.what, c.x, c.unit)
   local ylabel = string.format("force of one %s (N)", c.what)
   local used_title = string.format("range used: %s .. %s %s", fmt(lo), fmt(hi), c.unit)
   local series = {
@@ -119,16 +121,14 @@ local function operating_range(run, axle, component, file, opts)
     series[#series + 1] = { x = { initial }, y = { ch:eval(initial) }, style = "points", color = "#2ca02c",
                             point = 9, title = string.format("static (δ = 0): %s m", fmt(initial)) }
   end
-  local title = opts.title or string.format("Axle %d %s: operating range (%s, ratio %s%s)", axle, c.what,
+  local title = string.format("Axle %d %s: operating range (%s, ratio %s%s)", axle, c.what,
     name, fmt(ratio), (component == "spring" or component == "bumpstop") and (", initial " .. fmt(initial) .. " m") or "")
-  local spec = { file = file, title = title, xlabel = opts.xlabel or xlabel, size = opts.size,
-                 xrange = opts.xrange or { a, b }, grid = opts.grid, terminal = opts.terminal,
-                 output = opts.output, key = opts.key,
-                 commands = { "set pointsize 1.6", table.unpack(opts.commands or {}) },
+  local spec = { file = file, title = title, xlabel = xlabel, xrange = { a, b },
+                 commands = { "set pointsize 1.6" },
                  vlines = { x1, x6, title = string.format("prescribed range %s .. %s %s", fmt(x1), fmt(x6), c.unit) },
                  zeroaxis = true }
   if opts.histogram == false then
-    spec.series, spec.ylabel, spec.yrange = series, opts.ylabel or ylabel, opts.yrange
+    spec.series, spec.ylabel = series, ylabel
   else
     local bins = opts.bins or 40
     if math.type(bins) ~= "integer" or bins < 2 then util.fail("opts.bins must be an integer >= 2") end
@@ -147,13 +147,14 @@ local function operating_range(run, axle, component, file, opts)
     hx[#hx + 1], hy[#hy + 1] = hi, 0
     hx[#hx + 1], hy[#hy + 1] = b, 0
     spec.panels = {
-      { series = series, ylabel = opts.ylabel or ylabel, yrange = opts.yrange },
+      { series = series, ylabel = ylabel },
       { series = { { x = hx, y = hy, color = "#d62728", width = 1.5,
                      title = string.format("share of time per bin of %s %s", fmt(w), c.unit) } },
         ylabel = "time (%)", yrange = { 0, nil } },
     }
-    spec.size = spec.size or { 800, 700 }
+    spec.size = { 800, 700 }
   end
+  plot.apply(spec, opts, "vs.plot.operating_range")
   return plot.xy(spec), used
 end
 
@@ -161,7 +162,7 @@ local function wrap(name, fn)
   return function(...)
     local result = table.pack(pcall(fn, ...))
     if result[1] then return table.unpack(result, 2, result.n) end
-    local err = util.message(result[2]):gsub("^vs%.plot%.xy: ", "")
+    local err = util.message(result[2]):gsub("^vs%.plot%.xy: ", ""):gsub("^" .. name:gsub("%p", "%%%0") .. ": ", "")
     util.reraise(result[2], "%s: %s", name, err)
   end
 end
@@ -171,18 +172,24 @@ M.wrap = wrap -- for the other plot modules (plot_linear.lua)
 
 -- ---- spectra ------------------------------------------------------------------------------
 
-local function spectrum(run, channels, file, opts)
+local SPECTRUM_OPTIONS = { "kind", "log", "logx", "logy", "t0", "t1", "fmax", "spectrum" }
+
+local function spectrum(run, names, file, opts)
   if not util.is(run, "run") then util.fail("run must be a simulation run") end
-  opts = opts or {}
+  opts = plot.options("vs.plot.spectrum", opts, SPECTRUM_OPTIONS)
   local kind = opts.kind or "amplitude"
   if kind ~= "amplitude" and kind ~= "psd" then util.fail("opts.kind must be \"amplitude\" or \"psd\"") end
-  if type(channels) == "string" then channels = { channels } end
-  if type(channels) ~= "table" or #channels == 0 then util.fail("channel must be a name or a list of names") end
-  local logx = opts.logx or opts.log
-  local logy = opts.logy or opts.log
+  if type(names) == "string" then names = { names } end
+  if type(names) ~= "table" or #names == 0 then util.fail("channel must be a name or a list of names") end
+  local logscale = opts.logscale or ""
+  if not ({ [""] = true, x = true, y = true, xy = true, yx = true })[logscale] then
+    util.fail("logscale must be \"x\", \"y\" or \"xy\", got %s", tostring(logscale))
+  end
+  local logx = opts.logx or opts.log or logscale:find "x"
+  local logy = opts.logy or opts.log or logscale:find "y"
   local series, results, unit = {}, {}, nil
   local dt
-  for i, name in ipairs(channels) do
+  for i, name in ipairs(names) do
     local y, t = window(run, name, opts.t0, opts.t1)
     if #y < 4 then util.fail("%s: too few samples in the window", name) end
     dt = t[2] - t[1]
@@ -195,26 +202,29 @@ local function spectrum(run, channels, file, opts)
       if f <= fmax and (not logx or f > 0) and (not logy or v > 0) then fx[#fx + 1], fy[#fy + 1] = f, v end
     end
     if #fx == 0 then util.fail("%s: nothing to plot (all values <= 0 on a log axis?)", name) end
-    series[i] = { x = fx, y = fy, title = #channels > 1 and name or nil }
-    local u = channel_unit(name)
+    series[i] = { x = fx, y = fy, title = #names > 1 and channels.name(name) or nil }
+    local u = channels.unit(name)
     if unit == nil then unit = u elseif unit ~= u then unit = "mixed units" end
   end
   local ylabel
+  local shown = channels.unit_text(unit)
   if kind == "psd" then
-    ylabel = unit == "" and "PSD (1/Hz)" or string.format("PSD ((%s)^2/Hz)", unit)
+    ylabel = (unit == "" or unit == "1") and "PSD (1/Hz)" or string.format("PSD ((%s)²/Hz)", shown)
   else
-    ylabel = unit == "" and "amplitude" or string.format("amplitude (%s)", unit)
+    ylabel = (unit == "" or unit == "1") and "amplitude" or string.format("amplitude (%s)", shown)
   end
   local commands = {}
-  if logx then commands[#commands + 1] = "set logscale x" end
-  if logy then commands[#commands + 1] = "set logscale y"; commands[#commands + 1] = "set format y '%.0e'" end
-  for _, cmd in ipairs(opts.commands or {}) do commands[#commands + 1] = cmd end
+  if logx and logy then commands[1] = "set logscale xy"
+  elseif logx then commands[1] = "set logscale x"
+  elseif logy then commands[1] = "set logscale y" end
+  if logy then commands[#commands + 1] = "set format y '%.0e'" end
   local what = kind == "psd" and "PSD" or "Amplitude spectrum"
-  local title = opts.title or string.format("%s of %s", what, table.concat(channels, ", "))
-  local spec = { file = file, series = series, title = title, xlabel = opts.xlabel or "frequency (Hz)",
-                 ylabel = opts.ylabel or ylabel, size = opts.size, xrange = opts.xrange, yrange = opts.yrange,
-                 grid = opts.grid, key = opts.key, terminal = opts.terminal, output = opts.output,
-                 commands = commands }
+  local words = {}
+  for i, name in ipairs(names) do words[i] = channels.name(name) end
+  local spec = { file = file, series = series, title = string.format("%s of %s", what, table.concat(words, ", ")),
+                 xlabel = "frequency (Hz)", ylabel = ylabel, commands = commands }
+  plot.apply(spec, opts, "vs.plot.spectrum")
+  spec.logscale = nil -- done above, with the y format
   return plot.xy(spec), #results == 1 and results[1] or results
 end
 

@@ -72,7 +72,7 @@ if vs.spectrum and vs.spectrum.amplitude then
   T.ok(png_size(f1), "amplitude spectrum PNG")
   T.ok(type(sp.f) == "table" and #sp.f > 10, "spectrum returned")
   vs.plot.spectrum(run, "cg.az", nil, { kind = "psd", output = function(s) text = s end })
-  T.ok(text:find("PSD ((m/s^2)^2/Hz)", 1, true), "PSD axis unit")
+  T.ok(text:find("PSD ((m/s²)²/Hz)", 1, true), "PSD axis unit")
   T.ok(text:find("frequency (Hz)", 1, true), "frequency axis unit")
   T.raises(function() vs.plot.spectrum(run, "cg.az", dir .. "/x.png", { kind = "cepstrum" }) end, "kind must be", "bad kind")
 else

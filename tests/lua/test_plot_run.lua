@@ -28,10 +28,10 @@ file = vs.plot.run({ { a, title = "baseline" }, { b, title = "stiffer dampers" }
 local svg = io.open(file):read "a"
 T.ok(svg:find("<svg", 1, true) and svg:find("</svg>", 1, true), "SVG comparison")
 T.ok(svg:find("baseline", 1, true) and svg:find("stiffer dampers", 1, true), "both runs in the key")
-T.ok(svg:find("cg.az (m/s^2)", 1, true), "units on the axis")
+T.ok(svg:find("CG vertical acceleration (m/s²)", 1, true), "channel name and UTF-8 unit on the axis")
 local text
 vs.plot.run(a, "pitch.rate", nil, { output = function(s) text = s end, from = 0.5, to = 2 })
-T.ok(text and text:find("pitch.rate (rad/s)", 1, true), "text plot with the pitch rate's unit")
+T.ok(text and text:find("Body pitch rate (rad/s)", 1, true), "text plot with the pitch rate's unit")
 T.eq(vs.plot.channel_unit "axle2.rate", "m/s", "suspension rate unit")
 T.eq(vs.plot.channel_unit "wheel1.force", "N", "force unit")
 T.raises(function() vs.plot.run(a, {}, dir .. "/x.png") end, "channels must be", "no channels")
