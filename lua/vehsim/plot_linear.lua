@@ -4,21 +4,23 @@
 --   Amplitude and phase (degrees) against frequency, one panel each; results is
 --   one vs.frf result or a list of them (several outputs or vehicles overlaid; each titled
 --   "<vehicle>: <output>" unless opts.titles = { ... }). The gain is in decibels (20·log10)
---   unless opts.linear = true. opts: title, size, and plot.xy's terminal / output.
+--   unless opts.linear = true. opts: titles, linear and the plot options (vs.plot.OPTIONS;
+--   ylabel and yrange one value or a list for the two panels; logscale default "x").
 -- plot.modes(vehicle | { vehicle =, modes = }, file, opts) -> file, modes
 --   Each oscillatory mode (vs.modes) drawn on the vehicle's side-view outline (the
 --   animation's geometry: vehicles/<name>.geo.lua, else a box), at rest (grey) and
 --   displaced by the mode shape scaled so that the largest vertical displacement of the
 --   outline or a wheel is opts.scale (default 12 % of the vehicle's length); one panel a
---   mode, frequency and damping in its legend. opts: the linearisation options, modes =
---   (a vs.modes result), title, size, terminal / output.
+--   mode, frequency and damping in its legend. opts: the linearisation options (equilibrium,
+--   damping, wheel_equation), modes = (a vs.modes result), scale, geometry and the plot options.
 -- plot.ride_spectrum(results, file, opts) -> file
 --   Weighted response PSD against frequency (log-log) of one vs.ride_spectrum result or a
---   list of them, each legend with its r.m.s.; opts: titles, title, size, terminal / output.
+--   list of them, each legend with its r.m.s.; opts: titles and the plot options
+--   (logscale default "xy").
 -- Every text goes to gnuplot through plot.xy's quoting (titles, labels).
 local plot = require "vehsim.plot"
 local wrap = require("vehsim.plot_more").wrap -- errors at the caller's line, named after the function
-local channel_unit = require("vehsim.plot_run").channel_unit
+local channels = require "vehsim.channels"
 local animation = require "vehsim.animation"
 local linear = require "vehsim.linear"
 
@@ -46,8 +48,15 @@ end
 
 -- ---- plot.frf -------------------------------------------------------------------------------
 
+-- "PSD ((m/s²)²/Hz)" of an output channel
+local function psd_label(output)
+  local unit = channels.unit(output)
+  if unit == "" or unit == "1" then return "PSD (1/Hz)" end
+  return string.format("PSD ((%s)²/Hz)", channels.unit_text(unit))
+end
+
 local function frf(results, file, opts)
-  opts = opts or {}
+  opts = plot.options("vs.plot.frf", opts, { "titles", "linear" })
   local rs = list_of(results, "amplitude", "results")
   local amp, ph = {}, {}
   local sv = several(rs)
@@ -61,18 +70,18 @@ local function frf(results, file, opts)
     amp[i] = { x = r.frequency, y = y, title = t }
     ph[i] = { x = r.frequency, y = r.phase }
   end
-  local unit = channel_unit(rs[1].output)
-  local commands = { "set logscale x" }
-  local gain = unit ~= "" and string.format("(%s)/m", unit) or "1/m"
-  return plot.xy {
-    file = file, size = opts.size or { 800, 650 }, terminal = opts.terminal, output = opts.output,
-    title = opts.title or string.format("Frequency response to the road at %g km/h", rs[1].speed),
-    xlabel = "frequency (Hz)", commands = commands,
+  local unit = channels.unit(rs[1].output)
+  local gain = (unit ~= "" and unit ~= "1") and string.format("(%s)/m", channels.unit_text(unit)) or "1/m"
+  local spec = {
+    file = file, size = { 800, 650 }, logscale = "x",
+    title = string.format("Frequency response to the road at %g km/h", rs[1].speed),
+    xlabel = "frequency (Hz)",
     panels = {
       { series = amp, ylabel = opts.linear and string.format("gain (%s)", gain) or string.format("gain (dB re 1 %s)", gain) },
-      { series = ph, ylabel = "phase (deg)", yrange = { -180, 180 }, key = false },
+      { series = ph, ylabel = "phase (°)", yrange = { -180, 180 }, key = false },
     },
   }
+  return plot.xy(plot.apply(spec, opts, "vs.plot.frf"))
 end
 
 M.frf = wrap("vs.plot.frf", frf)
@@ -116,8 +125,10 @@ local function largest(geo, v, stations, shape)
   return d > 0 and d or 1
 end
 
+local MODES_OPTIONS = { "scale", "geometry", "modes", "damping", "equilibrium", "wheel_equation" }
+
 local function modes(x, file, opts)
-  opts = opts or {}
+  opts = plot.options("vs.plot.modes", opts, MODES_OPTIONS)
   local v, ms = x, opts.modes
   if type(x) == "table" and x.vehicle then v, ms = x.vehicle, x.modes or ms end
   local lo = { equilibrium = opts.equilibrium, damping = opts.damping, wheel_equation = opts.wheel_equation }
@@ -144,11 +155,11 @@ local function modes(x, file, opts)
     end
     panels[j] = { series = series, ylabel = "height (m)", key = "top right" }
   end
-  local file_out = plot.xy {
-    file = file, size = opts.size or { 800, 260 * #panels }, terminal = opts.terminal, output = opts.output,
-    title = opts.title or string.format("Modes of %s (shapes exaggerated)", v.name), xlabel = "x (m, forward)",
+  local file_out = plot.xy(plot.apply({
+    file = file, size = { 800, 260 * #panels },
+    title = string.format("Modes of %s (shapes exaggerated)", v.name), xlabel = "x (m, forward)",
     panels = panels,
-  }
+  }, opts, "vs.plot.modes"))
   return file_out, ms
 end
 
@@ -157,7 +168,7 @@ M.modes = wrap("vs.plot.modes", modes)
 -- ---- plot.ride_spectrum ----------------------------------------------------------------------------
 
 local function ride_spectrum(results, file, opts)
-  opts = opts or {}
+  opts = plot.options("vs.plot.ride_spectrum", opts, { "titles" })
   local rs = list_of(results, "psd", "results")
   local series = {}
   local sv = several(rs)
@@ -165,13 +176,17 @@ local function ride_spectrum(results, file, opts)
     local t = title_of(r, i, opts, sv)
     series[i] = { x = r.frequency, y = r.psd, title = string.format("%s (%s r.m.s. %.3g)", t, r.weighting, r.rms) }
   end
-  local unit = channel_unit(rs[1].output)
-  return plot.xy {
-    file = file, size = opts.size, terminal = opts.terminal, output = opts.output,
-    title = opts.title or string.format("Response PSD at %g km/h over %s", rs[1].speed, rs[1].road),
-    xlabel = "frequency (Hz)", ylabel = unit ~= "" and string.format("PSD ((%s)^2/Hz)", unit) or "PSD (1/Hz)",
-    series = series, commands = { "set logscale x", "set logscale y", "set format y '%.0e'" },
-  }
+  local spec = plot.apply({
+    file = file, logscale = "xy",
+    title = string.format("Response PSD at %g km/h over %s", rs[1].speed, rs[1].road),
+    xlabel = "frequency (Hz)", ylabel = psd_label(rs[1].output), series = series,
+  }, opts, "vs.plot.ride_spectrum")
+  if spec.logscale and spec.logscale:find "y" then -- powers of ten on a log axis
+    local commands = { "set format y '%.0e'" }
+    for _, c in ipairs(spec.commands or {}) do commands[#commands + 1] = c end
+    spec.commands = commands
+  end
+  return plot.xy(spec)
 end
 
 M.ride_spectrum = wrap("vs.plot.ride_spectrum", ride_spectrum)

@@ -27,13 +27,14 @@
 --   times k (N).
 --
 -- Plots (returned apart, as .plot; init.lua composes them into vs.plot):
+-- (each also takes the plot options, vs.plot.OPTIONS: title, xlabel, ylabel, ...)
 -- plot.tyre_sweep(route, file, { radius =, height =, deflection =, from =, to =, step =,
---                               k =, spokes =, title =, size =, vlines = })
+--                               k =, spokes =, vlines = })
 --   vertical force and φ against wheel position, point follower vs sector, two panels.
--- plot.tyre_spokes(route, file, { radius =, x =, y =, spokes = 40, title =, size = })
+-- plot.tyre_spokes(route, file, { radius =, x =, y =, spokes = 40 })
 --   the undeflected circle, the road, the spokes (shortened where they meet the road),
 --   the contact's ground-force direction (−D, from φ) as an arrow; equal axis scales.
--- plot.tyre_spokes_run(run, axle, times, file, { route =, spokes =, title =, size = })
+-- plot.tyre_spokes_run(run, axle, times, file, { route =, spokes = })
 --   the same at instants of a run (all on one road): wheel centre x = speed·t − (the
 --   axle's distance behind the front axle), height = wheel<i>.z + radius + tyre.initial
 --   (docs/theory/model.md 2.14), interpolated between output instants. The run does not carry its
@@ -72,8 +73,7 @@ local function check_names(opts, known, fn, level)
     if not known[k] then
       local list = {}
       for name in pairs(known) do list[#list + 1] = name end
-      table.sort(list)
-      fail("%s: unknown option '%s' (options: %s)", fn, tostring(k), table.concat(list, ", "))
+      util.unknown_option(fn, k, list)
     end
   end
 end
@@ -147,13 +147,12 @@ local P = {} -- the plot functions, composed into vs.plot by init.lua
 
 local POINT_COLOR, SECTOR_COLOR = "#1f77b4", "#d62728"
 
-local PLOT_SWEEP_OPTIONS = { title = true, size = true, vlines = true, output = true }
-for name in pairs(SWEEP_OPTIONS) do PLOT_SWEEP_OPTIONS[name] = true end
+local PLOT_SWEEP_OPTIONS = { "vlines" }
+for name in pairs(SWEEP_OPTIONS) do PLOT_SWEEP_OPTIONS[#PLOT_SWEEP_OPTIONS + 1] = name end
 
 function P.tyre_sweep(route, file, opts)
   local fn = "vs.plot.tyre_sweep"
-  opts = opts or {}
-  check_names(opts, PLOT_SWEEP_OPTIONS, fn, 2)
+  opts = plot.options(fn, opts, PLOT_SWEEP_OPTIONS)
   local sw = {}
   for name in pairs(SWEEP_OPTIONS) do sw[name] = opts[name] end
   if sw.height == nil and sw.deflection ~= nil then sw.height = "rest" end
@@ -179,24 +178,24 @@ function P.tyre_sweep(route, file, opts)
     end
   end
   local r = sw.radius
-  local title = opts.title or string.format("tyre on the road at a fixed centre height: r = %g m, centre %.3f m above the start level%s",
+  local title = string.format("tyre on the road at a fixed centre height: r = %g m, centre %.3f m above the start level%s",
                                             r, s.height - start_level(route),
                                             opts.k and string.format(", k = %g N/m", opts.k) or "")
-  return plot.xy {
-    file = file, title = title, xlabel = "wheel centre position x (m)", size = opts.size or { 900, 620 },
-    vlines = opts.vlines, output = opts.output,
+  return plot.xy(plot.apply({
+    file = file, title = title, xlabel = "wheel centre position x (m)", size = { 900, 620 },
+    vlines = opts.vlines,
     panels = {
       { ylabel = force_label, series = {
         { x = p.x, y = p.force, title = "point follower", color = POINT_COLOR },
         { x = s.x, y = s.force, title = "sector (" .. (sw.spokes or M.default_spokes) .. " spokes)", color = SECTOR_COLOR },
         { x = s.x, y = s.horizontal, title = h_title, color = SECTOR_COLOR, dash = 2, width = 1 },
       } },
-      { ylabel = "force direction φ (deg, + leaning back)", series = {
+      { ylabel = "force direction φ (°, + leaning back)", series = {
         { x = p.x, y = deg.p, title = "point follower", color = POINT_COLOR },
         { x = s.x, y = deg.s, title = "sector", color = SECTOR_COLOR },
       } },
     },
-  }
+  }, opts, fn))
 end
 
 -- Series and arrows for one wheel: circle, spokes, force arrow. Adds to `series`
@@ -278,19 +277,17 @@ local function spokes_picture(route, wheels, file, opts, fn)
   table.insert(series, 1, road)
   series[#series + 1] = { x = { 0 / 0 }, y = { 0 / 0 }, color = "#d62728", width = 3,
                           title = "ground force on the wheel (along -D)" }
-  local title = opts.title or ("tyre spokes: " .. table.concat(notes, "; "))
-  return plot.xy {
-    file = file, title = title, series = series, commands = commands, output = opts.output,
-    xlabel = "x (m)", ylabel = "height (m)", size = opts.size or { 860, 760 },
+  return plot.xy(plot.apply({
+    file = file, title = "tyre spokes: " .. table.concat(notes, "; "), series = series, commands = commands,
+    xlabel = "x (m)", ylabel = "height (m)", size = { 860, 760 },
     xrange = { xmin, xmax }, yrange = { ymin, ymax }, key = "bmargin center horizontal",
-  }
+  }, opts, fn))
 end
 
 function P.tyre_spokes(route, file, opts)
   local fn = "vs.plot.tyre_spokes"
   check_route(route, fn, 2)
-  opts = opts or {}
-  check_names(opts, { radius = true, x = true, y = true, spokes = true, title = true, size = true, output = true }, fn, 2)
+  opts = plot.options(fn, opts, { "radius", "x", "y", "spokes" })
   local r = check_number(opts.radius, "radius", fn, 2, true)
   local w = { r = r, x = check_number(opts.x, "x", fn, 2), y = check_number(opts.y, "y", fn, 2),
               spokes = opts.spokes or M.default_spokes }
@@ -310,9 +307,8 @@ end
 
 function P.tyre_spokes_run(run, axle, times, file, opts)
   local fn = "vs.plot.tyre_spokes_run"
-  opts = opts or {}
+  opts = plot.options(fn, opts, { "route", "spokes" })
   if not util.is(run, "run") then fail("%s: give a run", fn) end
-  check_names(opts, { route = true, spokes = true, title = true, size = true, output = true }, fn, 2)
   check_route(opts.route, fn, 2)
   local v = run:vehicle()
   if math.type(axle) ~= "integer" or axle < 1 or axle > #v.axles then
@@ -334,8 +330,7 @@ function P.tyre_spokes_run(run, axle, times, file, opts)
                   spokes = opts.spokes or M.default_spokes,
                   label = #times > 1 and string.format("t = %.2f s: ", at) or string.format("t = %.3f s: ", at) }
   end
-  local o = { title = opts.title, size = opts.size, output = opts.output }
-  return spokes_picture(opts.route, wheels, file, o, fn)
+  return spokes_picture(opts.route, wheels, file, opts, fn)
 end
 
 return { tyre = M, plot = P }
