@@ -328,6 +328,13 @@ end
 -- M.animate in its phases: check the arguments, the outline, the output
 -- instants to draw, the view (what is on screen), the gnuplot script, render.
 
+-- The options of vs.animate: its own and, of the plot options, those a side view has.
+local ANIMATE_OPTIONS = {}
+for _, k in ipairs { "geometry", "route", "from", "to", "every", "fps", "delay", "width", "zoom", "follow",
+                     "exaggerate", "arms", "at", "max_frames", "title", "size", "xlabel", "ylabel" } do
+  ANIMATE_OPTIONS[k] = true
+end
+
 -- Phase 1: the arguments. Returns the file's extension, opts and the route.
 local function check_animate(run, file, opts)
   if not util.is(run, "run") then fail("run must be a simulation run") end
@@ -337,6 +344,13 @@ local function check_animate(run, file, opts)
   if ext ~= "gif" and ext ~= "png" then fail("file %q must end in .gif (animation) or .png (one frame)", file) end
   opts = opts or {}
   if type(opts) ~= "table" then fail("opts must be a table") end
+  for k in pairs(opts) do
+    if not ANIMATE_OPTIONS[k] then
+      local names = {}
+      for name in pairs(ANIMATE_OPTIONS) do names[#names + 1] = name end
+      util.unknown_option("vs.animate", k, names)
+    end
+  end
   for _, key in ipairs { "width", "zoom", "exaggerate", "fps", "delay", "max_frames", "every" } do
     positive(opts, key, key == "every" or key == "max_frames")
   end
@@ -472,8 +486,8 @@ local function animation_script(P, geometry, route, ks, view, ext, delay, opts)
   L[#L + 1] = string.format("set lmargin at screen %.4f; set rmargin at screen %.4f; set bmargin at screen %.4f; set tmargin at screen %.4f",
                             lm, rm, bm, tm)
   L[#L + 1] = "set title " .. quote(title)
-  L[#L + 1] = "set xlabel 'distance along the road (m)'"
-  L[#L + 1] = "set ylabel " .. quote(P.k ~= 1 and string.format("height (m; motion ×%g)", P.k) or "height (m)")
+  L[#L + 1] = "set xlabel " .. quote(opts.xlabel or "distance along the road (m)")
+  L[#L + 1] = "set ylabel " .. quote(opts.ylabel or (P.k ~= 1 and string.format("height (m; motion ×%g)", P.k) or "height (m)"))
   L[#L + 1] = string.format("set yrange [%s:%s]", num(view.ylo), num(view.yhi))
   L[#L + 1] = "set grid lc rgb '#e0e0e0'"
   L[#L + 1] = "set style fill solid 1.0"

@@ -719,7 +719,7 @@ function M.write_plots(best, baseline_vehicle)
             plot.characteristic({ { a, title = "baseline" }, { b, title = "optimum" } },
                                    string.format("%s/axle%s_%s.png", dir, axle, part),
                                    { title = string.format("axle %s %s: baseline and optimum", axle, part),
-                                     xlabel = part == "damper" and "deflection rate (m/s)" or "deflection (m)" })
+                                     kind = plot.COMPONENTS[part] and part or nil })
           end
         end
       end
@@ -929,6 +929,15 @@ local function evaluate_grid(spec, plan, ck, done, manifest, ones)
   return evaluated
 end
 
+-- A sweep axis's name: the variable's own, else X<k> and what it scales
+-- ("X1: scale of axle1.damper.c1, axle1.damper.c2, ...").
+local function axis_name(spec, vars, k)
+  if spec.variables[k].name then return spec.variables[k].name end
+  local paths = vars[k].paths
+  local shown = { table.unpack(paths, 1, math.min(3, #paths)) }
+  return string.format("%s: scale of %s%s", vars[k].name, table.concat(shown, ", "), #paths > 3 and ", ..." or "")
+end
+
 -- Phase 4: the map (F and the improvement over the baseline per point, the
 -- best point) and its plot: the thesis's Fig. 1.23, with the paths drawn on it.
 local function sweep_result(spec, plan, done, ones, evaluated, csv_path)
@@ -961,12 +970,14 @@ local function sweep_result(spec, plan, done, ones, evaluated, csv_path)
         paths[p] = path
       end
     end
+    -- diverging colours centred on 0 % (the baseline's F): better blue, worse red
     result.files.map = plot.map { file = dir .. "/sweep_map.png", x = axes[1], y = axes[2], z = improvement,
-                                  title = title, xlabel = vars[1].name, ylabel = vars[2].name,
-                                  zlabel = "improvement (%)", paths = paths }
+                                  title = title, xlabel = axis_name(spec, vars, 1), ylabel = axis_name(spec, vars, 2),
+                                  zlabel = "improvement over the baseline (%)", paths = paths,
+                                  center = 0, better = "above" }
   else
-    result.files.map = plot.xy { file = dir .. "/sweep.png", title = title, xlabel = vars[1].name,
-                                 ylabel = "improvement (%)",
+    result.files.map = plot.xy { file = dir .. "/sweep.png", title = title, xlabel = axis_name(spec, vars, 1),
+                                 ylabel = "improvement over the baseline (%)", zeroaxis = true,
                                  series = { { x = axes[1], y = improvement[1], style = "linespoints" } } }
   end
   return result
