@@ -26,7 +26,7 @@ local okapi = vs.vehicle.load(vs.data_dir .. "/vehicles/okapi6x6.lua")
 done(vs.plot.characteristic({ { demo.axles[1].damper.characteristic, title = "demo 4x4 damper" },
                               { okapi.axles[1].damper.characteristic, title = "Okapi Damper_new (Table 5.3)" } },
                             out .. "/characteristic.png",
-                            { title = "Damper characteristics (one damper; rebound > 0)", xlabel = "rate (m/s)",
+                            { title = "Damper characteristics (one damper; rebound > 0)", kind = "damper",
                               size = size }))
 
 -- 2. roads: the first 40 m of three shipped routes

@@ -7,6 +7,10 @@
 --                           itself when unknown)
 --   channels.label(name)    "CG vertical acceleration (m/s²)": an axis label
 --   channels.unit_text(u)   a unit as pictures print it: "m/s^2" -> "m/s²", "deg" -> "°"
+--   channels.components     what a characteristic's axes are, per component (spring,
+--                           damper, bumpstop, tyre, tyre_damping): { what, x (the abscissa's
+--                           words), unit, force (words), slope (unit of dF/dx) }; a damper's
+--                           abscissa is its rate in m/s. component_names lists them in order.
 --
 -- A channel id is <object>.<quantity>: the object cg, pitch, a measuring point
 -- (mp1, driver, ...), wheel<i> or axle<i>; axle channels are totals over the axle's
@@ -85,5 +89,15 @@ function M.label(name)
   if u == "" or u == "1" then return words end
   return string.format("%s (%s)", words, M.unit_text(u))
 end
+
+M.components = {
+  spring = { what = "spring", x = "deflection", unit = "m", force = "spring force", slope = "N/m" },
+  bumpstop = { what = "bump stop", x = "deflection", unit = "m", force = "bump stop force", slope = "N/m" },
+  damper = { what = "damper", x = "rate", unit = "m/s", force = "damper force", slope = "N·s/m" },
+  tyre = { what = "tyre", x = "deflection", unit = "m", force = "tyre force", slope = "N/m" },
+  tyre_damping = { what = "tyre damping", x = "deflection rate", unit = "m/s", force = "tyre damping force",
+                   slope = "N·s/m" },
+}
+M.component_names = { "spring", "damper", "bumpstop", "tyre", "tyre_damping" }
 
 return M

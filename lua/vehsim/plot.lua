@@ -369,7 +369,8 @@ local function script(spec, panels, term_line, graphics, output)
     if multi and not last then
       add("set format x ''"); add("unset xlabel")
     else
-      add("set format x")
+      -- the panels above blanked the tick labels; a single panel keeps a format set by commands
+      if multi then add("set format x") end
       if spec.xlabel then add("set xlabel %s", quote(spec.xlabel)) else add("unset xlabel") end
     end
     local ylabel = panel.ylabel or spec.ylabel
@@ -697,23 +698,13 @@ end
 -- prescribed range [x1, x6] as dashed vertical lines.
 ---------------------------------------------------------------------------
 
--- What a characteristic's axes are, per component (also vs.plot.operating_range's):
--- the abscissa's words and unit, the force's words, the slope's unit.
-M.COMPONENTS = {
-  spring = { what = "spring", x = "deflection", unit = "m", force = "spring force", slope = "N/m" },
-  bumpstop = { what = "bump stop", x = "deflection", unit = "m", force = "bump stop force", slope = "N/m" },
-  damper = { what = "damper", x = "rate", unit = "m/s", force = "damper force", slope = "N·s/m" },
-  tyre = { what = "tyre", x = "deflection", unit = "m", force = "tyre force", slope = "N/m" },
-  tyre_damping = { what = "tyre damping", x = "deflection rate", unit = "m/s", force = "tyre damping force",
-                   slope = "N·s/m" },
-}
-local COMPONENT_NAMES = { "spring", "damper", "bumpstop", "tyre", "tyre_damping" }
+-- What a characteristic's axes are, per component: vehsim.channels.components.
+local channels = require "vehsim.channels"
 
--- The component's axis words, or an error naming the kinds.
-function M.component(kind)
-  local c = M.COMPONENTS[kind]
+local function component(kind)
+  local c = channels.components[kind]
   if not c then
-    fail("kind must be %s, got %s", table.concat(COMPONENT_NAMES, ", "), tostring(kind))
+    fail("kind must be %s, got %s", table.concat(channels.component_names, ", "), tostring(kind))
   end
   return c
 end
@@ -758,7 +749,7 @@ local function characteristic(chs, file, opts)
   local xlabel = "deflection (m) or rate (m/s)"
   local ylabel = opts.rate and "slope dF/dx (N/m or N·s/m)" or "force (N)"
   if opts.kind ~= nil then
-    local c = M.component(opts.kind)
+    local c = component(opts.kind)
     xlabel = string.format("%s %s (%s)", c.what, c.x, c.unit)
     ylabel = opts.rate and string.format("%s slope dF/d%s (%s)", c.what, c.x == "deflection" and "x" or "v", c.slope)
              or string.format("%s (N)", c.force)

@@ -46,7 +46,7 @@ local function window(run, name, t0, t1)
 end
 
 local function component_of(run, axle, component)
-  local c = plot.COMPONENTS[component]
+  local c = channels.components[component]
   if not c then
     util.fail("component must be spring, damper, bumpstop, tyre or tyre_damping, got %s", tostring(component))
   end

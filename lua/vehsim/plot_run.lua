@@ -25,6 +25,16 @@ local function label(name)
   return channels_table.label(name)
 end
 
+-- A stacked panel is short: its label on two lines, broken at the space nearest the middle.
+local function two_lines(text)
+  local best, mid = nil, #text / 2
+  for at in text:gmatch "() " do
+    if not best or math.abs(at - mid) < math.abs(best - mid) then best = at end
+  end
+  if not best then return text end
+  return text:sub(1, best - 1) .. "\n" .. text:sub(best + 1)
+end
+
 local function runs_of(arg, titles)
   local function is_run(x) return util.is(x, "run") end
   if is_run(arg) then return { { run = arg, title = titles and titles[1] } } end
@@ -83,7 +93,7 @@ function M.run(runs, channels, file, opts)
     end
   else
     spec.panels = {}
-    for i, name in ipairs(channels) do spec.panels[i] = { series = series_for(name), ylabel = label(name) } end
+    for i, name in ipairs(channels) do spec.panels[i] = { series = series_for(name), ylabel = two_lines(label(name)) } end
     spec.size = { 900, math.max(400, 220 * #channels) }
   end
   return plot.xy(plot.apply(spec, opts, "vs.plot.run"))

@@ -719,7 +719,7 @@ function M.write_plots(best, baseline_vehicle)
             plot.characteristic({ { a, title = "baseline" }, { b, title = "optimum" } },
                                    string.format("%s/axle%s_%s.png", dir, axle, part),
                                    { title = string.format("axle %s %s: baseline and optimum", axle, part),
-                                     kind = plot.COMPONENTS[part] and part or nil })
+                                     kind = require("vehsim.channels").components[part] and part or nil })
           end
         end
       end
