@@ -344,13 +344,7 @@ local function check_animate(run, file, opts)
   if ext ~= "gif" and ext ~= "png" then fail("file %q must end in .gif (animation) or .png (one frame)", file) end
   opts = opts or {}
   if type(opts) ~= "table" then fail("opts must be a table") end
-  for k in pairs(opts) do
-    if not ANIMATE_OPTIONS[k] then
-      local names = {}
-      for name in pairs(ANIMATE_OPTIONS) do names[#names + 1] = name end
-      util.unknown_option("vs.animate", k, names)
-    end
-  end
+  util.check_options("vs.animate", opts, ANIMATE_OPTIONS)
   for _, key in ipairs { "width", "zoom", "exaggerate", "fps", "delay", "max_frames", "every" } do
     positive(opts, key, key == "every" or key == "max_frames")
   end

@@ -107,13 +107,7 @@ function M.options(fn, opts, own)
   local known = {}
   for _, k in ipairs(M.OPTIONS) do known[k] = true end
   for _, k in ipairs(own or {}) do known[k] = true end
-  for k in pairs(opts) do
-    if not known[k] then
-      local names = {}
-      for name in pairs(known) do names[#names + 1] = name end
-      util.unknown_option(fn, k, names)
-    end
-  end
+  util.check_options(fn, opts, known)
   return opts
 end
 
@@ -834,11 +828,7 @@ end
 local function route_samples(rt, opts)
   if opts ~= nil and type(opts) ~= "table" then fail("opts must be a table") end
   opts = opts or {}
-  for k in pairs(opts) do
-    if k ~= "from" and k ~= "to" and k ~= "max_points" then
-      util.unknown_option("vs.plot.route_samples", k, { "from", "to", "max_points" })
-    end
-  end
+  util.check_options("vs.plot.route_samples", opts, { from = true, to = true, max_points = true })
   if not util.is(rt, "route") then fail("rt must be a vehsim.route") end
   local max_points = opts.max_points or 4000
   if math.type(max_points) ~= "integer" or max_points < 10 then

@@ -69,13 +69,7 @@ end
 
 local function check_names(opts, known, fn, level)
   if type(opts) ~= "table" then fail("%s: options must be a table, got %s", fn, type(opts)) end
-  for k in pairs(opts) do
-    if not known[k] then
-      local list = {}
-      for name in pairs(known) do list[#list + 1] = name end
-      util.unknown_option(fn, k, list)
-    end
-  end
+  util.check_options(fn, opts, known)
 end
 
 local function start_level(route)

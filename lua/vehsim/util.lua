@@ -28,6 +28,8 @@
 --                              case ignored) when near enough to be a typo, else nil
 -- util.unknown_option(fn, key, names)  raise "fn: unknown option 'key' (did you mean
 --                              'name'?; options: a, b, ...)", class "input", field key
+-- util.check_options(fn, opts, known)  every key of the table opts in the set known
+--                              (name -> true), else unknown_option for the first that is not
 --
 -- An error value (src/lua/vs_lua.c builds them, for the C bindings and for
 -- this file alike) is a table { class, message, file, line, field } whose
@@ -151,6 +153,16 @@ function M.unknown_option(fn, key, names)
   M.fail_as("input", type(key) == "string" and key or nil, "%s: unknown option '%s' (%soptions: %s)", fn,
             type(key) == "string" and core.key_shown(key) or tostring(key),
             near and string.format("did you mean '%s'?; ", near) or "", table.concat(list, ", "))
+end
+
+function M.check_options(fn, opts, known)
+  for k in pairs(opts) do
+    if not known[k] then
+      local names = {}
+      for name in pairs(known) do names[#names + 1] = name end
+      M.unknown_option(fn, k, names)
+    end
+  end
 end
 
 return M
