@@ -373,9 +373,9 @@ local function script(spec, panels, term_line, graphics, output)
     elseif graphics then
       add("set ylabel %s", quote(ylabel))
     else
-      -- the text terminal cannot rotate text: write the label above the y axis
+      -- the text terminal cannot rotate text: write the label above the y axis, on one line
       add("unset ylabel")
-      add("set label 101 %s at screen 0, graph 1 left offset 1,1", quote(ylabel))
+      add("set label 101 %s at screen 0, graph 1 left offset 1,1", quote((tostring(ylabel):gsub("\n", " "))))
     end
     local yrange = panel.yrange or spec.yrange
     add("set yrange %s", yrange and range_text(yrange) or "[*:*]")

@@ -215,6 +215,12 @@ do
   local text
   vs.plot.run(run, "pitch.acc", nil, { output = function(s) text = s end })
   T.ok(has(text, "Body pitch acceleration (rad/s²)"), "text terminal: UTF-8 unit")
+  vs.plot.run(run, { "cg.az", "axle1.damper_force" }, nil, { output = function(s) text = s end, size = { 80, 30 } })
+  T.ok(has(text, "CG vertical acceleration (m/s²)") and has(text, "Axle 1 total damper force (N)"),
+       "text terminal, stacked panels: each label whole on one line")
+  local svg2 = svg_of(vs.plot.run(run, { "cg.az", "axle1.damper_force" }, dir .. "/two_lines.svg"))
+  T.ok(has(svg2, "CG vertical") and not has(svg2, "CG vertical acceleration (m/s²)"),
+       "graphics, stacked panels: a label on two lines (short panels)")
   local png = vs.plot.run(run, "cg.az", dir .. "/az.png")
   T.eq(T.read(png):sub(1, 8), "\137PNG\r\n\26\n", "PNG with a UTF-8 label")
   svg = svg_of(vs.plot.tyre_sweep(road, dir .. "/sweep_deg.svg", { radius = 0.5, deflection = -0.02, from = 1, to = 4,
