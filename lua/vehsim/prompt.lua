@@ -132,6 +132,16 @@ end
 -- Parse reference.md into sections (by "## " heading) and entries: a paragraph
 -- opening with a bold code span (**`vs.simulate(...)`**), or a table row whose
 -- first cell holds code spans (| `rt:start()`, `rt:finish()` | ... |).
+-- A table row's cells, split at the unescaped pipes (`a \| b` in a cell is one
+-- cell, shown as "a | b"), trimmed.
+local function row_cells(line)
+  local cells = {}
+  for cell in line:gsub("\\|", "\1"):gmatch "|([^|]*)" do
+    cells[#cells + 1] = (cell:match "^%s*(.-)%s*$":gsub("\1", "|"))
+  end
+  return cells
+end
+
 local function parse_reference(text)
   local sections, entries, section, header = {}, {}, nil, nil
   local paragraph
@@ -165,8 +175,7 @@ local function parse_reference(text)
         close_paragraph()
       elseif line:match "^|" then
         close_paragraph()
-        local cells = {}
-        for cell in line:gmatch "|([^|]*)" do cells[#cells + 1] = cell:match "^%s*(.-)%s*$" end
+        local cells = row_cells(line)
         if cells[#cells] == "" then cells[#cells] = nil end
         if line:match "^|%s*%-%-%-" then
           -- the separator under a table's header row
@@ -229,8 +238,7 @@ local function format_entry(entry)
     for i, line in ipairs(entry.lines) do out[i] = plain(line) end
     return table.concat(out, "\n")
   end
-  local cells = {}
-  for cell in entry.lines[1]:gmatch "|([^|]*)" do cells[#cells + 1] = cell:match "^%s*(.-)%s*$" end
+  local cells = row_cells(entry.lines[1])
   local out = { plain(cells[1]) }
   for i = 2, #cells do
     if cells[i] ~= "" then

@@ -319,4 +319,22 @@ do
   T.ok(has(s2, "set xlabel 'X1: scale of axle1.damper.c1, axle2.damper.c1'"), "an unnamed variable: X1 and what it scales")
 end
 
+-- ---- 6. help() finds every plot function's reference row (rows whose signature holds `\|`) ------
+do
+  local prompt = require "vehsim.prompt"
+  local names = { "xy", "map", "characteristic", "route", "route_samples", "run", "operating_range", "spectrum",
+                  "frf", "modes", "ride_spectrum", "tyre_sweep", "tyre_spokes", "tyre_spokes_run",
+                  "channel_unit", "channel_label" }
+  for _, name in ipairs(names) do
+    local out = {}
+    local write = io.write
+    io.write = function(...) for _, s in ipairs { ... } do out[#out + 1] = tostring(s) end end
+    local ok, err = pcall(prompt.help, vs.plot[name])
+    io.write = write
+    local text = table.concat(out)
+    T.ok(ok and has(text, "vs.plot." .. name) and has(text, "(docs/reference.md, Plots)"),
+         "help(vs.plot." .. name .. ") prints its entry" .. (ok and "" or ": " .. tostring(err)))
+  end
+end
+
 T.done()
