@@ -501,7 +501,7 @@ M.xy = public("vs.plot.xy", xy)
 -- Colours: with `center` (the value meaning "no change", e.g. 0 % improvement)
 -- a diverging palette, neutral grey-white exactly at center, blue on the
 -- `better` side ("above": z > center is better; "below": z < center), red on
--- the other, each side saturating at its own extreme; without it a
+-- the other, each side saturating at its own extreme, a contour at center; without it a
 -- sequential palette (viridis). The colour range and the axes are the grid's
 -- own (the center included): a path that leaves the grid is clipped at its
 -- edge and never stretches the colours or the axes; xrange, yrange override.
@@ -550,6 +550,16 @@ local function palette(spec, lo, hi)
     stops = { string.format("%s '%s'", num(lo), NEUTRAL), string.format("%s '%s'", num(hi), NEUTRAL) }
   end
   return "set palette defined (" .. table.concat(stops, ", ") .. ")", lo, hi
+end
+
+-- About 12 contour levels; with a center, center itself is one of them (the
+-- "no change" line) and the others are steps of the same size either side.
+local function contour_levels(c, lo, hi)
+  if c == nil or not (hi > lo) then return "set cntrparam levels 12" end
+  local step = (hi - lo) / 12
+  local levels = {}
+  for k = math.ceil((lo - c) / step), math.floor((hi - c) / step) do levels[#levels + 1] = num(c + k * step) end
+  return "set cntrparam levels discrete " .. table.concat(levels, ", ")
 end
 
 local function check_map(spec)
@@ -626,7 +636,7 @@ local function map(spec)
   end
   if spec.contours ~= false then
     add("set contour base")
-    add("set cntrparam levels 12")
+    add(contour_levels(spec.center, zlo, zhi))
     add("set cntrlabel onecolor")
   end
   add("unset surface")

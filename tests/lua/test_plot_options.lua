@@ -280,6 +280,11 @@ do
        "diverging: worse red at the low end, neutral exactly at center, better blue at the high end")
   T.ok(has(text, "set cbrange [-10:30]"), "the colour range is the grid's (the path's far points do not stretch it)")
   T.ok(has(text, "set xrange [0:2]") and has(text, "set yrange [0:1]"), "the axes span the grid, the path is clipped")
+  local levels = text:match "set cntrparam levels discrete ([^\n]*)"
+  T.ok(levels and (", " .. levels .. ","):find(", 0,", 1, true), "a contour at center: the no-change line")
+  local n = 0
+  for _ in (levels or ""):gmatch "[^,]+" do n = n + 1 end
+  T.ok(n >= 11 and n <= 13, "about 12 contour levels (" .. n .. ")")
   text = scripts_of(function()
     return vs.plot.map { file = dir .. "/div2.svg", x = x, y = y, z = z, center = 0, better = "below" }
   end)
