@@ -93,6 +93,19 @@ local function public(name, fn)
   end
 end
 
+-- wrap(name, fn): fn with every error raised at the caller's line as "name: message"
+-- (for the plot modules built on plot.xy: an error of plot.xy's, or one already
+-- named after `name`, is named once).
+function M.wrap(name, fn)
+  local own = "^" .. name:gsub("%p", "%%%0") .. ": "
+  return function(...)
+    local result = table.pack(pcall(fn, ...))
+    if result[1] then return table.unpack(result, 2, result.n) end
+    local err = util.message(result[2]):gsub("^vs%.plot%.xy: ", ""):gsub(own, "")
+    util.reraise(result[2], "%s: %s", name, err)
+  end
+end
+
 ---------------------------------------------------------------------------
 -- The plot options: one family for every plot function.
 ---------------------------------------------------------------------------

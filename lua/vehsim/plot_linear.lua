@@ -19,7 +19,7 @@
 --   (logscale default "xy").
 -- Every text goes to gnuplot through plot.xy's quoting (titles, labels).
 local plot = require "vehsim.plot"
-local wrap = require("vehsim.plot_more").wrap -- errors at the caller's line, named after the function
+local wrap = plot.wrap -- errors at the caller's line, named after the function
 local channels = require "vehsim.channels"
 local animation = require "vehsim.animation"
 local linear = require "vehsim.linear"

@@ -158,17 +158,9 @@ local function operating_range(run, axle, component, file, opts)
   return plot.xy(spec), used
 end
 
-local function wrap(name, fn)
-  return function(...)
-    local result = table.pack(pcall(fn, ...))
-    if result[1] then return table.unpack(result, 2, result.n) end
-    local err = util.message(result[2]):gsub("^vs%.plot%.xy: ", ""):gsub("^" .. name:gsub("%p", "%%%0") .. ": ", "")
-    util.reraise(result[2], "%s: %s", name, err)
-  end
-end
-
+local wrap = plot.wrap -- errors at the caller's line, named after the function
 M.operating_range = wrap("vs.plot.operating_range", operating_range)
-M.wrap = wrap -- for the other plot modules (plot_linear.lua)
+M.wrap = wrap
 
 -- ---- spectra ------------------------------------------------------------------------------
 

@@ -56,7 +56,7 @@ end
 
 local RUN_OPTIONS = { "overlay", "from", "to", "titles" }
 
-function M.run(runs, channels, file, opts)
+local function run_plot(runs, channels, file, opts)
   opts = plot.options("vs.plot.run", opts, RUN_OPTIONS)
   local list = runs_of(runs, opts.titles)
   if type(channels) == "string" then channels = { channels } end
@@ -98,6 +98,8 @@ function M.run(runs, channels, file, opts)
   end
   return plot.xy(plot.apply(spec, opts, "vs.plot.run"))
 end
+
+M.run = plot.wrap("vs.plot.run", run_plot)
 
 M.channel_unit = unit
 M.channel_label = label

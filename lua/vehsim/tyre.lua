@@ -144,7 +144,7 @@ local POINT_COLOR, SECTOR_COLOR = "#1f77b4", "#d62728"
 local PLOT_SWEEP_OPTIONS = { "vlines" }
 for name in pairs(SWEEP_OPTIONS) do PLOT_SWEEP_OPTIONS[#PLOT_SWEEP_OPTIONS + 1] = name end
 
-function P.tyre_sweep(route, file, opts)
+local function tyre_sweep(route, file, opts)
   local fn = "vs.plot.tyre_sweep"
   opts = plot.options(fn, opts, PLOT_SWEEP_OPTIONS)
   local sw = {}
@@ -278,7 +278,7 @@ local function spokes_picture(route, wheels, file, opts, fn)
   }, opts, fn))
 end
 
-function P.tyre_spokes(route, file, opts)
+local function tyre_spokes(route, file, opts)
   local fn = "vs.plot.tyre_spokes"
   check_route(route, fn, 2)
   opts = plot.options(fn, opts, { "radius", "x", "y", "spokes" })
@@ -299,7 +299,7 @@ local function interpolate(t, y, at)
   return y[#y]
 end
 
-function P.tyre_spokes_run(run, axle, times, file, opts)
+local function tyre_spokes_run(run, axle, times, file, opts)
   local fn = "vs.plot.tyre_spokes_run"
   opts = plot.options(fn, opts, { "route", "spokes" })
   if not util.is(run, "run") then fail("%s: give a run", fn) end
@@ -326,5 +326,9 @@ function P.tyre_spokes_run(run, axle, times, file, opts)
   end
   return spokes_picture(opts.route, wheels, file, opts, fn)
 end
+
+P.tyre_sweep = plot.wrap("vs.plot.tyre_sweep", tyre_sweep)
+P.tyre_spokes = plot.wrap("vs.plot.tyre_spokes", tyre_spokes)
+P.tyre_spokes_run = plot.wrap("vs.plot.tyre_spokes_run", tyre_spokes_run)
 
 return { tyre = M, plot = P }

@@ -123,6 +123,16 @@ do
   T.ok(tick(svg, "XT1") and not tick(svg, "XT2"), "vs.plot.run: logscale x (decade ticks only)")
 end
 
+-- key: false leaves the legend out, placement words place it
+do
+  local two = { { run, title = "KEY-ONE" }, { run, title = "KEY-TWO" } }
+  T.ok(has(svg_of(vs.plot.run(two, "cg.az", dir .. "/key.svg")), "KEY-ONE"), "key: shown by default for two runs")
+  T.ok(not has(svg_of(vs.plot.run(two, "cg.az", dir .. "/nokey.svg", { key = false })), "KEY-ONE"), "key = false: none")
+  T.ok(has(svg_of(vs.plot.run(two, "cg.az", dir .. "/key2.svg", { key = "bottom right" })), "KEY-TWO"), "key placed")
+  T.raises(function() vs.plot.run(two, "cg.az", dir .. "/x.svg", { key = "top; system('x')" }) end,
+           "vs.plot.run: key must be true, false or placement words", "key: words only, never code")
+end
+
 -- panels: one ylabel for every panel, or a list with one per panel
 do
   local f = vs.plot.run(run, { "cg.az", "pitch.acc" }, dir .. "/panels.svg",
