@@ -14,6 +14,9 @@
 --       `file` by files.write (atomic, symlinks and devices respected), or,
 --       with file = nil, returned as text. The temporary file is removed
 --       whatever happens (also when an interruption stops the run).
+--   G.render_all(builds)   -> { text, ... }, or nil, message
+--       several scripts at once, one gnuplot process each (on as many cores):
+--       builds[i](output) as for render; the pictures come back as text.
 local core = require "vehsim.core"
 local files = require "vehsim.files"
 local interrupt = require "vehsim.interrupt"
@@ -123,6 +126,45 @@ local function render(build, file, tmp)
   local written, err = interrupt.pcall(files.write_string, file, bytes)
   if not written then return nil, err end
   return file
+end
+
+-- The scripts in files, one gnuplot each, each started as soon as its script is
+-- written (the next script is made while it draws), then waited for in turn.
+local function render_all(builds, tmps)
+  local prog, why = find()
+  if not prog then return nil, why end
+  local running = {}
+  for i, build in ipairs(builds) do
+    local t = { script = os.tmpname(), out = os.tmpname(), err = os.tmpname() }
+    tmps[i] = t
+    local f, err = io.open(t.script, "wb") -- private temporary files: no atomic write needed
+    if not (f and f:write(build(core.gnuplot.path(t.out))) and f:close()) then
+      for _, pipe in ipairs(running) do pipe:close() end
+      return nil, string.format("cannot write a gnuplot script to %s: %s", t.script, tostring(err))
+    end
+    running[i] = io.popen(string.format("%s %s 2>%s; echo $?", shell_quote(prog), shell_quote(t.script),
+                                        shell_quote(t.err)), "r")
+    if not running[i] then return nil, string.format("cannot start gnuplot ('%s')", prog) end
+  end
+  local pictures, failure = {}, nil
+  for i, pipe in ipairs(running) do -- every one waited for, also after a failure
+    local code = pipe:read("a"):match("%d+")
+    pipe:close()
+    if code ~= "0" and not failure then
+      failure = string.format("gnuplot failed (exit %s):\n  %s", tostring(code), error_excerpt(read_all(tmps[i].err)))
+    end
+    pictures[i] = read_all(tmps[i].out) or ""
+  end
+  if failure then return nil, failure end
+  return pictures
+end
+
+function M.render_all(builds)
+  local tmps = {}
+  local result = table.pack(pcall(render_all, builds, tmps))
+  for _, t in ipairs(tmps) do os.remove(t.script); os.remove(t.out); os.remove(t.err) end
+  if not result[1] then error(result[2], 0) end
+  return table.unpack(result, 2, result.n)
 end
 
 function M.render(build, file)
