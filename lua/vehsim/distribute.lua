@@ -11,7 +11,8 @@
 --
 --   local pool = distribute.begin(label)      rank 0: nil for one process; waits for
 --                                             every rank to reach the study
---   pool:map(points, evaluate) -> results     in point order (a dynamic queue)
+--   pool:map(points, evaluate[, on_result])   results in point order (a dynamic queue);
+--                                             on_result(i, result) as soon as 1..i are in
 --   distribute.drive(pool, fn, pack)          rank 0: fn(), then pack(result) to every
 --                                             rank; on an error every rank stops with it
 --   distribute.serve(label, evaluate) -> data ranks 1..N-1: points until rank 0's answer
@@ -184,9 +185,19 @@ function M.manifest(pool)
   return { ranks = 1, threads = { simulation.workers() }, hosts = { M.public.host } }
 end
 
--- Evaluate points on every rank: results[i] for points[i].
-function Pool:map(points, evaluate)
+-- Evaluate points on every rank: results[i] for points[i]. on_result(i,
+-- results[i]), if given, is called in point order as soon as every point up
+-- to i is in (a sweep checkpoints its whole grid this way as it goes).
+function Pool:map(points, evaluate, on_result)
   local results, idle, out, next_i, busy = {}, {}, 0, 1, {}
+  local delivered = 0
+  local function deliver()
+    if not on_result then return end
+    while results[delivered + 1] do
+      delivered = delivered + 1
+      on_result(delivered, results[delivered])
+    end
+  end
   for r = M.size - 1, 1, -1 do idle[#idle + 1] = r end
   local failure
   local function hand_out()
@@ -232,6 +243,7 @@ function Pool:map(points, evaluate)
     elseif out > 0 then
       take(link.recv(-1))
     end
+    if not failure then deliver() end
   end
   if failure then
     if type(failure) == "string" then util.fail("%s", failure) end

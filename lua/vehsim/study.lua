@@ -311,10 +311,14 @@ end
 
 -- Evaluate design points, here or (under MPI, ctx.pool) a point at a time on
 -- every rank (vehsim.distribute), the results in point order either way.
--- Returns { { f =, g = {...}, terms = criteria terms or nil }, ... }.
-function M.evaluate(ctx, points)
-  if not ctx.pool then return evaluate_here(ctx, points) end
-  return ctx.pool:map(points, function(x) return evaluate_here(ctx, { x })[1] end)
+-- on_result(t, result), if given, sees each result in point order as soon as
+-- it and every one before it are known. Returns
+-- { { f =, g = {...}, terms = criteria terms or nil }, ... }.
+function M.evaluate(ctx, points, on_result)
+  if ctx.pool then return ctx.pool:map(points, function(x) return evaluate_here(ctx, { x })[1] end, on_result) end
+  local results = evaluate_here(ctx, points)
+  if on_result then for t = 1, #results do on_result(t, results[t]) end end
+  return results
 end
 
 -- A rank other than 0 in a study: it evaluates the points rank 0 hands it
@@ -996,23 +1000,36 @@ local function evaluate_grid(spec, plan, ck, done, manifest, ones)
   local line <close>, show = sweep_line(spec, plan, rows, done)
   local evaluated = 0
   show(evaluated)
+  local function record(x, F)
+    done[hexs(x)] = F
+    local cells = { hexs(x), string.format("%a", F) }
+    for k = 1, #x do cells[#cells + 1] = string.format("%.10g", x[k]) end
+    cells[#cells + 1] = string.format("%.10g", F)
+    ck:append(table.concat(cells, ","))
+    evaluated = evaluated + 1
+  end
+  local queued = {} -- a point twice in the grid is evaluated once
+  local function todo_of(points, todo)
+    for _, x in ipairs(points) do
+      local key = hexs(x)
+      if done[key] == nil and not queued[key] then queued[key], todo[#todo + 1] = true, x end
+    end
+    return todo
+  end
   local ok_loop, loop_err = pcall(function()
-    for _, row in ipairs(rows) do
+    if plan.ctx.pool then
+      -- MPI: the whole grid in one queue, so every rank has work whatever the
+      -- row length; sweep.csv is still written in point order as results come
       local todo = {}
-      for _, x in ipairs(row) do if not done[hexs(x)] then todo[#todo + 1] = x end end
-      if #todo > 0 then
-        local results = M.evaluate(plan.ctx, todo)
-        for t, x in ipairs(todo) do
-          local F = results[t].f
-          done[hexs(x)] = F
-          local cells = { hexs(x), string.format("%a", F) }
-          for k = 1, #x do cells[#cells + 1] = string.format("%.10g", x[k]) end
-          cells[#cells + 1] = string.format("%.10g", F)
-          ck:append(table.concat(cells, ","))
-        end
-        evaluated = evaluated + #todo
+      for _, row in ipairs(rows) do todo_of(row, todo) end
+      M.evaluate(plan.ctx, todo, function(t, res) record(todo[t], res.f); show(evaluated) end)
+    else
+      -- one process: a row at a time (its points' scenarios fill the threads)
+      for _, row in ipairs(rows) do
+        local todo = todo_of(row, {})
+        if #todo > 0 then M.evaluate(plan.ctx, todo, function(t, res) record(todo[t], res.f) end) end
+        show(evaluated)
       end
-      show(evaluated)
     end
   end)
   if not ok_loop then -- interrupted or failed: the manifest says so, sweep.csv keeps the points
