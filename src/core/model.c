@@ -3,6 +3,7 @@
  * simulation: no allocation, no branches that depend on anything but the
  * state, the road and the characteristics. */
 #include "model.h"
+#include "model_kernel.h"
 #include "tyre.h"
 #include "tyre_map.h"
 
@@ -35,6 +36,12 @@ vs_status vs_model_init(vs_model *m, const vs_vehicle *v, const vs_route *route,
         m->inv_unsprung[i] = 1.0 / a->unsprung_mass;
         m->pivot_x[i] = m->wheel_ahead[i] + a->arm_d;
         m->pivot_y[i] = -(v->cg_h - a->tyre.radius - a->tyre.initial) + a->arm_e;
+        m->arm_sign[i] = a->arm_d > 0 ? -1.0 : 1.0;
+        m->unsprung_weight[i] = a->unsprung_mass * VS_GRAVITY;
+        m->tyre_count[i] = a->tyre.count;
+        m->spring_count[i] = a->spring.count;
+        m->damper_count[i] = a->damper.count;
+        m->bumpstop_count[i] = a->bumpstop.count;
         m->cursor[i].i = 0;
         m->tyre_map[i] = NULL;
         if (tyre == VS_TYRE_SECTOR && route &&
@@ -44,21 +51,31 @@ vs_status vs_model_init(vs_model *m, const vs_vehicle *v, const vs_route *route,
     return VS_OK;
 }
 
-/* The wheel force of axle i from its tyre contact (2.21-2.28; the sector
- * model adds the direction φ and the area factor A, docs/theory/sector-tyre.md). */
+/* The tyre contact of axle i (2.21-2.28; the sector model adds the direction
+ * φ and the area factor A, docs/theory/sector-tyre.md) into st, and the wheel
+ * force from it. */
 static inline __attribute__((always_inline)) void tyre_force(vs_model *m, int i, double wy, double wqd, vs_axle_state *st)
 {
     const vs_tyre *ty = &m->veh.axle[i].tyre;
     vs_tyre_contact c;
-    if (m->tyre_map[i])
+    if (m->tyre_map[i]) {
         vs_tyre_map_contact(m->tyre_map[i], &m->cursor[i], st->wheel_x, wy, st->wheel_vx, wqd, &c);
-    else if (m->tyre != VS_TYRE_POINT) /* exact, or the sector model on level road */
+    } else if (m->tyre != VS_TYRE_POINT) { /* exact, or the sector model on level road */
         vs_tyre_sector(m->route, &m->cursor[i], ty->radius, VS_TYRE_SPOKES, st->wheel_x, wy,
                        st->wheel_vx, wqd, &c);
-    else { /* the point follower, inline (vs_tyre_point): the hot case */
-        double h = 0.0, slope = 0.0;
-        int off = m->route ? vs_route_eval_near(m->route, &m->cursor[i], st->wheel_x, &h, &slope) : 0;
-        vs_tyre_point_contact(off, h, slope, ty->radius, wy, st->wheel_vx, wqd, &c);
+    } else { /* the point follower, inline: the hot case, as the lanes compute it */
+        vs_route_piece p = {0};
+        c.off_profile = m->route ? vs_route_piece_at(m->route, &m->cursor[i], st->wheel_x, &p) : 0;
+        vs_kernel_road(p.c[0], p.c[1], p.c[2], p.c[3], p.t, &c.road_height, &c.road_slope);
+        double defl = vs_kernel_point_deflection(wy, ty->radius, c.road_height);
+        c.airborne = defl > 0;
+        c.deflection = c.airborne ? 0.0 : defl;
+        c.depth = c.airborne ? 0.0 : -defl;
+        c.rate = c.airborne ? 0.0 : vs_kernel_point_rate(wqd, c.road_slope, st->wheel_vx);
+        c.phi = 0;
+        c.sin_phi = 0;
+        c.cos_phi = 1;
+        c.area = 1;
     }
     st->off_profile = c.off_profile;
     st->road_height = c.road_height;
@@ -71,27 +88,16 @@ static inline __attribute__((always_inline)) void tyre_force(vs_model *m, int i,
     st->airborne = c.airborne;
     st->tyre_deflection = c.deflection;
     st->tyre_rate = c.rate;
-    if (c.airborne) {
-        st->wheel_force = 0.0;
-        return;
-    }
-    double f = (vs_charac_eval(&ty->stiffness, c.deflection) + vs_charac_eval(&ty->damping, c.rate)) *
-               ty->count * c.area;
-    st->wheel_force = f < 0.0 ? f : 0.0; /* a tyre pushes, never pulls */
+    st->wheel_force = vs_kernel_wheel_force(c.airborne, vs_charac_eval(&ty->stiffness, c.deflection),
+                                            vs_charac_eval(&ty->damping, c.rate),
+                                            m->tyre_count[i], c.area);
 }
 
-/* sin and cos of the pitch angle: Taylor series for |θ| <= 0.25 rad (the
- * first omitted terms, θ^13/13! and θ^14/14!, are below 2.5e-18 there: the
- * sums are exact to rounding, within an ulp or two of libm's), libm beyond.
- * Saves the call and its argument reduction in every evaluation. */
+/* sin and cos of the pitch angle: the series up to 0.25 rad, libm beyond. */
 static inline void small_sincos(double x, double *s, double *c)
 {
-    if (fabs(x) <= 0.25) {
-        double x2 = x * x;
-        *s = x + x * x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 +
-             x2 * (-1.0 / 39916800)))));
-        *c = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 +
-             x2 * (-1.0 / 3628800 + x2 * (1.0 / 479001600))))));
+    if (fabs(x) <= VS_KERNEL_SINCOS_POLY_MAX) {
+        vs_kernel_sincos_poly(x, s, c);
     } else {
         *s = sin(x);
         *c = cos(x);
@@ -100,13 +106,13 @@ static inline void small_sincos(double x, double *s, double *c)
 
 /* The evaluation, inlined into both callers: in the RK4 stages (state_derivative)
  * only q̈ is read, so the compiler drops the stores of the per-axle channels
- * there; vs_model_eval keeps them all. */
+ * there; vs_model_eval keeps them all. The arithmetic is model_kernel.h's,
+ * shared with the lock-step lanes (model_lanes.c). */
 static inline __attribute__((always_inline)) int model_eval(vs_model *m, double t,
                                                             const double *q, const double *qd,
                                                             vs_eval *out)
 {
     const vs_vehicle *v = &m->veh;
-    const double g = VS_GRAVITY;
     const double theta = q[1], thetad = qd[1];
     double ct, st_;
     small_sincos(theta, &st_, &ct);
@@ -118,77 +124,49 @@ static inline __attribute__((always_inline)) int model_eval(vs_model *m, double 
     for (int i = 0; i < m->n_axles; i++) {
         const vs_axle *a = &v->axle[i];
         vs_axle_state *s = &out->axle[i];
-        const double t_arm = m->arm_length[i], px = m->pivot_x[i], py = m->pivot_y[i];
+        const double px = m->pivot_x[i], py = m->pivot_y[i];
+        vs_kernel_arm k;
+        if (!vs_kernel_arm_eval(q[2 + i], qd[2 + i], qd[0], thetad, cy, cx, st_, ct, m->speed,
+                                a->tyre.radius, a->tyre.initial, m->inv_arm_length[i],
+                                m->arm_length[i], px, py, m->arm_sign[i], a->arm_e, &k) &&
+            !bad_axle)
+            bad_axle = i + 1; /* keep going; the caller stops the run */
+        s->sin_beta = k.sb;
+        s->cos_beta = k.cb;
+        s->sin_rel = k.s_rel;
+        s->cos_rel = k.c_rel;
+        s->deflection = k.deflection;
+        s->rate = k.rate;
+        s->wheel_x = k.wheel_x;
+        s->wheel_vx = k.wheel_vx;
 
-        /* arm angle from the wheel's world height (2.14, 2.16, 2.29 solved
-         * together): sin(β − θ) = rhs; trailing arms (d > 0) take the branch
-         * β − θ = π − asin(rhs), so cos(β − θ) < 0; leading arms the other.
-         * Everything below follows from sin and cos of θ and of β − θ, so an
-         * evaluation needs no trigonometric call per axle. */
-        double wy = q[2 + i] + a->tyre.radius + a->tyre.initial;
-        double rhs = (wy - cy + px * st_ - py * ct) * m->inv_arm_length[i];
-        if (!(fabs(rhs) <= 1.0)) {
-            if (!bad_axle)
-                bad_axle = i + 1;
-            rhs = rhs > 0 ? 1.0 : -1.0; /* keep going; the caller stops the run */
-        }
-        double s_rel = rhs, c_rel = sqrt(1.0 - rhs * rhs);
-        if (a->arm_d > 0)
-            c_rel = -c_rel;
-        double sb = st_ * c_rel + ct * s_rel, cb = ct * c_rel - st_ * s_rel; /* β = θ + rel */
-        double xb = px + t_arm * cb, yb = py + t_arm * sb; /* wheel centre, body frame */
-        s->sin_beta = sb;
-        s->cos_beta = cb;
-        s->sin_rel = s_rel;
-        s->cos_rel = c_rel;
-        s->deflection = -t_arm * sb - a->arm_e; /* (2.16) */
-
-        /* exact rates: differentiate the circle constraint and the world height */
-        double lever = xb * ct + yb * st_;
-        double tbetad = (qd[2 + i] - qd[0] + thetad * lever) / c_rel; /* t_i·β̇_i */
-        s->rate = -cb * tbetad;
-        s->wheel_x = cx + xb * ct + yb * st_;
-        s->wheel_vx = m->speed - tbetad * s_rel + thetad * (-xb * st_ + yb * ct);
-
-        tyre_force(m, i, wy, qd[2 + i], s);
+        tyre_force(m, i, k.wy, qd[2 + i], s);
 
         /* suspension forces (2.31-2.37) */
         const vs_element *sp = &a->spring, *dm = &a->damper, *bs = &a->bumpstop;
-        s->spring_force = vs_charac_eval(&sp->ch, sp->ratio * s->deflection + sp->initial) *
-                          sp->count * sp->ratio;
-        s->bumpstop_force = vs_charac_eval(&bs->ch, bs->ratio * s->deflection + bs->initial) *
-                            bs->count * bs->ratio;
-        s->damper_force = vs_charac_eval(&dm->ch, dm->ratio * s->rate) * dm->count * dm->ratio;
+        s->spring_force = vs_kernel_element(vs_charac_eval(&sp->ch, sp->ratio * s->deflection + sp->initial),
+                                            m->spring_count[i], sp->ratio);
+        s->bumpstop_force = vs_kernel_element(vs_charac_eval(&bs->ch, bs->ratio * s->deflection + bs->initial),
+                                              m->bumpstop_count[i], bs->ratio);
+        s->damper_force = vs_kernel_element(vs_charac_eval(&dm->ch, dm->ratio * s->rate),
+                                            m->damper_count[i], dm->ratio);
         s->suspension_force = s->spring_force + s->damper_force + s->bumpstop_force;
-
-        /* arm force and the body's load from this axle (2.39-2.44); with
-         * rel = β − θ: sin(θ − β) = −sin(rel), sin(θ + φ − β) = sin(φ − rel) */
-        double fe = s->suspension_force, fw = s->wheel_force, mw = a->unsprung_mass;
-        double sin_phi_rel = s->sin_phi * c_rel - s->cos_phi * s_rel;
-        s->arm_force = fe * sb + fw * sin_phi_rel - mw * g * s_rel;
-        body_force += -s->arm_force * s_rel + fe * ct;
-        body_moment += fe * xb - s->arm_force * px * sb + s->arm_force * py * cb;
+        vs_kernel_loads(s->suspension_force, s->wheel_force, s->sin_phi, s->cos_phi, &k,
+                        m->unsprung_weight[i], ct, px, py, &s->arm_force, &body_force,
+                        &body_moment);
     }
 
-    double qdd1 = -g - body_force * m->inv_mass;
-    double qdd2 = body_moment * m->inv_inertia;
+    double qdd1, qdd2;
+    vs_kernel_body(body_force, body_moment, m->inv_mass, m->inv_inertia, &qdd1, &qdd2);
     out->qdd[0] = qdd1;
     out->qdd[1] = qdd2;
-
     for (int i = 0; i < m->n_axles; i++) {
         const vs_axle_state *s = &out->axle[i];
-        double mw = v->axle[i].unsprung_mass, c_rel = s->cos_rel, s_rel = s->sin_rel;
-        /* acceleration perpendicular to the arm (2.45); cos(rel − φ) expanded */
-        double cos_rel_phi = c_rel * s->cos_phi + s_rel * s->sin_phi;
-        double a_perp = (-s->suspension_force * s->cos_beta + mw * g * c_rel +
-                         s->wheel_force * cos_rel_phi) * m->inv_unsprung[i];
-        double px = m->pivot_x[i], py = m->pivot_y[i];
-        double apx = qdd2 * (-px * st_ + py * ct), apy = qdd1 - qdd2 * (px * ct + py * st_);
-        double nx = s_rel, ny = -c_rel; /* n̂: perpendicular to the arm */
-        if (m->wheel_equation == VS_WHEEL_THESIS)
-            out->qdd[2 + i] = apy + a_perp * ny; /* (2.46) as printed */
-        else
-            out->qdd[2 + i] = apy + (a_perp - (nx * apx + ny * apy)) * ny; /* docs/theory/model.md */
+        out->qdd[2 + i] = vs_kernel_wheel_acc(s->suspension_force, s->wheel_force, s->sin_phi,
+                                              s->cos_phi, s->sin_rel, s->cos_rel, s->cos_beta,
+                                              m->unsprung_weight[i], m->inv_unsprung[i],
+                                              m->pivot_x[i], m->pivot_y[i], st_, ct, qdd1, qdd2,
+                                              m->wheel_equation == VS_WHEEL_THESIS);
     }
     return bad_axle;
 }

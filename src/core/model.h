@@ -41,6 +41,10 @@ typedef struct vs_model {
     double inv_unsprung[VS_MAX_AXLES];   /* the inner loop                     */
     double pivot_x[VS_MAX_AXLES];     /* P_i in the body frame              */
     double pivot_y[VS_MAX_AXLES];
+    double arm_sign[VS_MAX_AXLES];    /* -1 trailing (d > 0): cos(β − θ) < 0; +1 leading */
+    double unsprung_weight[VS_MAX_AXLES]; /* m_{i+1}·g                         */
+    double tyre_count[VS_MAX_AXLES], spring_count[VS_MAX_AXLES]; /* the counts n as */
+    double damper_count[VS_MAX_AXLES], bumpstop_count[VS_MAX_AXLES]; /* doubles */
     vs_route_cursor cursor[VS_MAX_AXLES]; /* one per wheel: advancing queries */
     struct vs_tyre_map *tyre_map[VS_MAX_AXLES]; /* VS_TYRE_SECTOR on a route: shared maps */
 } vs_model;

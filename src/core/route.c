@@ -359,15 +359,32 @@ int vs_route_eval(const vs_route *r, vs_route_cursor *cursor, double x, double *
     return 0;
 }
 
+int vs_route_piece_find(const vs_route *r, vs_route_cursor *cursor, double x, vs_route_piece *p)
+{
+    int off = x < r->x[0] ? -1 : x > r->x[r->n - 1] ? 1 : 0;
+    if (off) { /* the level continuation at the end height (vs_route_eval) */
+        p->c[0] = off < 0 ? r->y[0] : r->y[r->n - 1];
+        p->c[1] = p->c[2] = p->c[3] = 0.0;
+        p->t = 0.0;
+        return off;
+    }
+    size_t i = route_find(r, cursor, x);
+    const double *c = r->poly + 4 * i;
+    for (int k = 0; k < 4; k++)
+        p->c[k] = c[k];
+    p->t = x - r->x[i];
+    return 0;
+}
+
 int vs_route_eval_horner(const vs_route *r, vs_route_cursor *cursor, double x, double *height,
                          double *slope)
 {
     if (x < r->x[0] || x > r->x[r->n - 1])
         return vs_route_eval(r, cursor, x, height, slope);
-    size_t i = route_find(r, cursor, x);
-    const double *c = r->poly + 4 * i, t = x - r->x[i];
-    *height = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
-    *slope = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3]));
+    vs_route_piece p;
+    vs_route_piece_find(r, cursor, x, &p);
+    *height = p.c[0] + p.t * (p.c[1] + p.t * (p.c[2] + p.t * p.c[3]));
+    *slope = p.c[1] + p.t * (2.0 * p.c[2] + p.t * (3.0 * p.c[3]));
     return 0;
 }
 

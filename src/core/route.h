@@ -88,19 +88,44 @@ int vs_route_eval(const vs_route *r, vs_route_cursor *cursor, double x,
 int vs_route_eval_horner(const vs_route *r, vs_route_cursor *cursor, double x, double *height,
                          double *slope);
 
-/* vs_route_eval_horner, inline when x is still in the cursor's interval (the
- * simulation's usual case: a wheel moves 8 mm per step on a 10-50 mm grid). */
-static inline int vs_route_eval_near(const vs_route *r, vs_route_cursor *cursor, double x,
-                                     double *height, double *slope)
+/* The cubic that gives the road at x, as vs_route_eval_horner evaluates it:
+ * its power-form coefficients c and the distance t from its interval's left
+ * knot (height c0 + t·(c1 + t·(c2 + t·c3)), model_kernel.h's vs_kernel_road).
+ * Beyond either end, the level continuation: c = (end height, 0, 0, 0), t = 0. */
+typedef struct vs_route_piece {
+    double c[4];
+    double t;
+} vs_route_piece;
+
+/* Fills p for x through the cursor and returns vs_route_eval's off-profile
+ * code; inline while x is still in the cursor's interval (the simulation's
+ * usual case: a wheel moves 8 mm per step on a 10-50 mm grid). */
+int vs_route_piece_find(const vs_route *r, vs_route_cursor *cursor, double x, vs_route_piece *p);
+static inline int vs_route_piece_at(const vs_route *r, vs_route_cursor *cursor, double x,
+                                    vs_route_piece *p)
 {
     size_t i = cursor->i;
     if (i + 1 < r->n && r->x[i] <= x && x < r->x[i + 1]) {
-        const double *c = r->poly + 4 * i, t = x - r->x[i];
-        *height = c[0] + t * (c[1] + t * (c[2] + t * c[3]));
-        *slope = c[1] + t * (2.0 * c[2] + t * (3.0 * c[3]));
+        const double *c = r->poly + 4 * i;
+        p->c[0] = c[0];
+        p->c[1] = c[1];
+        p->c[2] = c[2];
+        p->c[3] = c[3];
+        p->t = x - r->x[i];
         return 0;
     }
-    return vs_route_eval_horner(r, cursor, x, height, slope);
+    return vs_route_piece_find(r, cursor, x, p);
+}
+
+/* vs_route_eval_horner, inline when x is still in the cursor's interval. */
+static inline int vs_route_eval_near(const vs_route *r, vs_route_cursor *cursor, double x,
+                                     double *height, double *slope)
+{
+    vs_route_piece p;
+    int off = vs_route_piece_at(r, cursor, x, &p);
+    *height = p.c[0] + p.t * (p.c[1] + p.t * (p.c[2] + p.t * p.c[3]));
+    *slope = p.c[1] + p.t * (2.0 * p.c[2] + p.t * (3.0 * p.c[3]));
+    return off;
 }
 
 /* Height, slope and curvature (second derivative) at x; as vs_route_eval. */
