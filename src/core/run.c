@@ -227,109 +227,155 @@ static vs_status stop_run(vs_run *r, const vs_model *m, double t, const double *
                         state);
 }
 
-vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_options *opt,
-                      vs_run **out, vs_error *err)
+/* Phases of a run, shared by vs_simulate and the lock-step lanes of batch.c
+ * (run.h, vs_sim_run). The set-up: checks, model, channels, equilibrium and
+ * the initial state. On error nothing is left allocated. */
+vs_status vs_sim_start(vs_sim_run *s, const vs_vehicle *v, const vs_route *route,
+                       const vs_sim_options *opt, vs_error *err)
 {
-    *out = NULL;
-    size_t n_out = 0;
-    int per_output = 1;
-    vs_status s = check_options(opt, &n_out, &per_output, err);
-    if (s != VS_OK)
-        return s;
-    if ((s = check_physical(v, route, opt, n_out, err)) != VS_OK)
-        return s;
+    s->r = NULL;
+    s->opt = opt;
+    s->step = 0;
+    s->n_out = 0;
+    s->per_output = 1;
+    vs_status st = check_options(opt, &s->n_out, &s->per_output, err);
+    if (st != VS_OK)
+        return st;
+    if ((st = check_physical(v, route, opt, s->n_out, err)) != VS_OK)
+        return st;
     if (vs_interrupt_pending()) /* a batch's jobs not yet started when Ctrl-C came */
         return vs_error_set(err, VS_ERR_INTERRUPTED, "simulation not started: interrupted");
-    vs_model m;
-    if ((s = vs_model_init(&m, v, route, opt->speed, opt->tyre, err)) != VS_OK)
-        return s;
-    m.wheel_equation = opt->wheel_equation;
+    vs_model *m = &s->m;
+    if ((st = vs_model_init(m, v, route, opt->speed, opt->tyre, err)) != VS_OK)
+        return st;
+    m->wheel_equation = opt->wheel_equation;
 
-    vs_run *r = run_alloc(v, n_out);
+    vs_run *r = run_alloc(v, s->n_out);
     if (!r)
-        return vs_error_set(err, VS_ERR_MEMORY, "out of memory for %zu output instants", n_out);
+        return vs_error_set(err, VS_ERR_MEMORY, "out of memory for %zu output instants", s->n_out);
     r->options = *opt;
-    r->n_dof = m.n_dof;
-    r->n_axles = m.n_axles;
+    r->n_dof = m->n_dof;
+    r->n_axles = m->n_axles;
     r->n_points = v->n_points;
-    for (int i = 0; i < m.n_axles; i++)
+    for (int i = 0; i < m->n_axles; i++)
         r->t_past_end[i] = -1;
 
-    if ((s = vs_equilibrium(&m, opt->equilibrium, &r->equilibrium, err)) != VS_OK) {
+    if ((st = vs_equilibrium(m, opt->equilibrium, &r->equilibrium, err)) != VS_OK) {
         vs_run_free(r);
-        return s;
+        return st;
     }
-    r->vehicle = m.veh;
-
-    const int n = m.n_dof;
-    double y[2 * VS_MAX_DOF], last_good[2 * VS_MAX_DOF];
+    r->vehicle = m->veh;
+    s->r = r;
+    const int n = m->n_dof;
     for (int j = 0; j < n; j++) {
-        y[j] = r->equilibrium.q[j] + opt->q0[j];
-        y[n + j] = opt->qd0[j];
+        s->y[j] = r->equilibrium.q[j] + opt->q0[j];
+        s->y[n + j] = opt->qd0[j];
     }
-    vs_eval e;
-    const double dt = opt->dt;
-    size_t step = 0;
-    vs_status status = VS_OK;
-    for (size_t k = 0; k < n_out && status == VS_OK; k++) {
-        double t = (double)step * dt; /* from the step count: no accumulated round-off */
-        int bad = vs_model_eval(&m, t, y, y + n, &e);
-        if (bad) {
-            status = stop_run(r, &m, t, y, 0, bad, err);
-            break;
-        }
-        record(r, &m, k, t, y, &e);
-        r->n_out = k + 1;
-        /* a derived channel (a point's acceleration, a force) can overflow
-         * while the state is still finite: nothing non-finite is handed out */
-        int bad_channel = -1;
-        for (int c = 0; c < r->n_channels && bad_channel < 0; c++)
-            if (!isfinite(r->data[(size_t)c * r->capacity + k]))
-                bad_channel = c;
-        if (bad_channel >= 0) {
-            r->n_out = k;
-            status = vs_error_set(err, VS_ERR_DIVERGED, "simulation stopped at t = %.6g s: channel %s "
-                                  "is no longer finite", t, r->names[bad_channel]);
-            r->diverged = 1;
-            r->t_stopped = t;
-            break;
-        }
-        /* what happened on the road, sampled at the output instants */
-        for (int i = 0; i < m.n_axles; i++) {
-            if (e.axle[i].airborne && k > 0)
-                r->t_airborne[i] += opt->output_dt;
-            if (r->t_past_end[i] < 0 && e.axle[i].off_profile > 0)
-                r->t_past_end[i] = t;
-        }
-        for (int sub = 0; sub < per_output && k + 1 < n_out; sub++, step++) {
-            /* a stop request (Ctrl-C) is honoured within 1024 steps, not at the end */
-            if ((step & 1023) == 0 && vs_interrupt_pending()) {
-                status = vs_error_set(err, VS_ERR_INTERRUPTED,
-                                      "simulation stopped at t = %.6g s of t_end = %g s: interrupted",
-                                      (double)step * dt,
-                                      opt->t_end);
-                break;
-            }
-            memcpy(last_good, y, sizeof y);
-            /* the first step after an output instant starts from its evaluation e */
-            bad = vs_model_rk4_step_from(&m, (double)step * dt, dt, y, sub == 0 ? &e : NULL);
-            int bad_dof = -1;
-            for (int j = 0; j < 2 * n && bad_dof < 0; j++)
-                if (!isfinite(y[j]))
-                    bad_dof = j;
-            if (bad || bad_dof >= 0) {
-                status = stop_run(r, &m, (double)step * dt, last_good, bad_dof, bad, err);
-                break;
-            }
-        }
+    return VS_OK;
+}
+
+/* Output instant k at t = step·dt: evaluate the model at s->y into s->e,
+ * record every channel, and what happened on the road. */
+vs_status vs_sim_output(vs_sim_run *s, size_t k, vs_error *err)
+{
+    vs_run *r = s->r;
+    vs_model *m = &s->m;
+    const int n = m->n_dof;
+    double t = (double)s->step * s->opt->dt; /* from the step count: no accumulated round-off */
+    int bad = vs_model_eval(m, t, s->y, s->y + n, &s->e);
+    if (bad)
+        return stop_run(r, m, t, s->y, 0, bad, err);
+    record(r, m, k, t, s->y, &s->e);
+    r->n_out = k + 1;
+    /* a derived channel (a point's acceleration, a force) can overflow
+     * while the state is still finite: nothing non-finite is handed out */
+    int bad_channel = -1;
+    for (int c = 0; c < r->n_channels && bad_channel < 0; c++)
+        if (!isfinite(r->data[(size_t)c * r->capacity + k]))
+            bad_channel = c;
+    if (bad_channel >= 0) {
+        r->n_out = k;
+        r->diverged = 1;
+        r->t_stopped = t;
+        return vs_error_set(err, VS_ERR_DIVERGED, "simulation stopped at t = %.6g s: channel %s "
+                            "is no longer finite", t, r->names[bad_channel]);
     }
-    r->steps = step;
+    /* what happened on the road, sampled at the output instants */
+    for (int i = 0; i < m->n_axles; i++) {
+        if (s->e.axle[i].airborne && k > 0)
+            r->t_airborne[i] += s->opt->output_dt;
+        if (r->t_past_end[i] < 0 && s->e.axle[i].off_profile > 0)
+            r->t_past_end[i] = t;
+    }
+    return VS_OK;
+}
+
+/* Before the step from s->step: a stop request (Ctrl-C) is honoured within
+ * 1024 steps, not at the end. */
+vs_status vs_sim_interrupt_check(const vs_sim_run *s, vs_error *err)
+{
+    if ((s->step & 1023) == 0 && vs_interrupt_pending())
+        return vs_error_set(err, VS_ERR_INTERRUPTED,
+                            "simulation stopped at t = %.6g s of t_end = %g s: interrupted",
+                            (double)s->step * s->opt->dt, s->opt->t_end);
+    return VS_OK;
+}
+
+/* After the step from s->step to s->y (last_good: the state before it; bad:
+ * what the step returned): stop the run when the step failed or the state
+ * is not finite, else count the step. */
+vs_status vs_sim_step_done(vs_sim_run *s, const double *last_good, int bad, vs_error *err)
+{
+    const int n2 = 2 * s->m.n_dof;
+    int bad_dof = -1;
+    for (int j = 0; j < n2 && bad_dof < 0; j++)
+        if (!isfinite(s->y[j]))
+            bad_dof = j;
+    if (bad || bad_dof >= 0)
+        return stop_run(s->r, &s->m, (double)s->step * s->opt->dt, last_good, bad_dof, bad, err);
+    s->step++;
+    return VS_OK;
+}
+
+/* The end of a run with status: the run to the caller (*out), or freed
+ * (interrupted). Returns status. */
+vs_status vs_sim_finish(vs_sim_run *s, vs_status status, vs_run **out)
+{
+    vs_run *r = s->r;
+    *out = NULL;
+    r->steps = s->step;
     if (status == VS_ERR_INTERRUPTED) {
         vs_run_free(r);
         return status;
     }
     if (status == VS_OK)
-        r->t_stopped = (double)step * dt;
+        r->t_stopped = (double)s->step * s->opt->dt;
     *out = r;
     return status;
+}
+
+vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_options *opt,
+                      vs_run **out, vs_error *err)
+{
+    *out = NULL;
+    vs_sim_run s;
+    vs_status status = vs_sim_start(&s, v, route, opt, err);
+    if (status != VS_OK)
+        return status;
+    double last_good[2 * VS_MAX_DOF];
+    for (size_t k = 0; k < s.n_out && status == VS_OK; k++) {
+        if ((status = vs_sim_output(&s, k, err)) != VS_OK)
+            break;
+        for (int sub = 0; sub < s.per_output && k + 1 < s.n_out; sub++) {
+            if ((status = vs_sim_interrupt_check(&s, err)) != VS_OK)
+                break;
+            memcpy(last_good, s.y, sizeof s.y);
+            /* the first step after an output instant starts from its evaluation e */
+            int bad = vs_model_rk4_step_from(&s.m, (double)s.step * opt->dt, opt->dt, s.y,
+                                             sub == 0 ? &s.e : NULL);
+            if ((status = vs_sim_step_done(&s, last_good, bad, err)) != VS_OK)
+                break;
+        }
+    }
+    return vs_sim_finish(&s, status, out);
 }

@@ -71,6 +71,27 @@ vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_o
 
 void vs_run_free(vs_run *run);
 
+/* vs_simulate in its phases, for drivers that advance several runs together
+ * (the lock-step lanes of batch.c): start; then for each output instant k
+ * output, and (but after the last) per_output times interrupt_check, a step
+ * of y from step·dt (the first from e) and step_done; finish. Any phase that
+ * fails has stopped the run: go to finish with its status. */
+typedef struct vs_sim_run {
+    vs_model m;
+    vs_run *r;
+    const vs_sim_options *opt;
+    size_t n_out, step;
+    int per_output;
+    double y[2 * VS_MAX_DOF]; /* the state (q, q̇) at step·dt */
+    vs_eval e;                /* the evaluation at the last output instant */
+} vs_sim_run;
+vs_status vs_sim_start(vs_sim_run *s, const vs_vehicle *v, const vs_route *route,
+                       const vs_sim_options *opt, vs_error *err);
+vs_status vs_sim_output(vs_sim_run *s, size_t k, vs_error *err);
+vs_status vs_sim_interrupt_check(const vs_sim_run *s, vs_error *err);
+vs_status vs_sim_step_done(vs_sim_run *s, const double *last_good, int bad, vs_error *err);
+vs_status vs_sim_finish(vs_sim_run *s, vs_status status, vs_run **out);
+
 /* Index of a channel by name, or -1. */
 int vs_run_channel_index(const vs_run *run, const char *name);
 
