@@ -54,6 +54,17 @@ set_target_properties(vehsim_core PROPERTIES POSITION_INDEPENDENT_CODE ON)
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/linear.c PROPERTIES
   COMPILE_OPTIONS $<$<C_COMPILER_ID:GNU>:-fcx-limited-range>)
 
+# The model's evaluation, scalar (model.c) and across lock-step lanes
+# (model_lanes.c): no fused multiply-add contraction in either, so that a lane
+# and the scalar run do the same roundings (bit-identical results, issue 18);
+# sqrt without errno and no FP traps assumed (neither changes a value) so that
+# the lanes' selects and sqrt vectorise; their loops at -O3, `omp simd` pragmas
+# only (-fopenmp-simd: no OpenMP run time).
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/model.c PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
+set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/model_lanes.c PROPERTIES
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopenmp-simd;$<$<NOT:$<CONFIG:Debug>>:-O3>")
+
 # ---- Lua bindings + executable ----------------------------------------------
 file(GLOB VEHSIM_BINDING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/lua/*.c)
 add_library(vehsim_lua STATIC ${VEHSIM_BINDING_SOURCES})

@@ -88,7 +88,7 @@ static inline __attribute__((always_inline)) void tyre_force(vs_model *m, int i,
     st->airborne = c.airborne;
     st->tyre_deflection = c.deflection;
     st->tyre_rate = c.rate;
-    st->wheel_force = vs_kernel_wheel_force(c.airborne, vs_charac_eval(&ty->stiffness, c.deflection),
+    st->wheel_force = vs_kernel_wheel_force(c.airborne ? 1.0 : 0.0, vs_charac_eval(&ty->stiffness, c.deflection),
                                             vs_charac_eval(&ty->damping, c.rate),
                                             m->tyre_count[i], c.area);
 }

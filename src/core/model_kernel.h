@@ -102,12 +102,14 @@ VS_KERNEL double vs_kernel_point_rate(double vy, double slope, double vx)
 }
 
 /* The wheel force from the tyre's stiffness and damping forces (2.21-2.28):
- * a tyre pushes, never pulls; nothing while airborne. */
-VS_KERNEL double vs_kernel_wheel_force(int airborne, double stiff, double damp, double count,
+ * a tyre pushes, never pulls; nothing while airborne (airborne > 0: the
+ * point follower's deflection, or 1 for a contact that says so — a double,
+ * not an int flag, so that the lanes' selects stay on doubles). */
+VS_KERNEL double vs_kernel_wheel_force(double airborne, double stiff, double damp, double count,
                                        double area)
 {
     double f = (stiff + damp) * count * area;
-    return airborne ? 0.0 : (f < 0.0 ? f : 0.0);
+    return airborne > 0 ? 0.0 : (f < 0.0 ? f : 0.0);
 }
 
 /* One element's force on the axle (2.31-2.37) from its characteristic's

@@ -1,0 +1,321 @@
+/* model_lanes.c — the model's derivative and RK4 step across lanes (see
+ * model_lanes.h). Every loop `for (l = 0; l < W; l++)` is one operation
+ * across the design points; W is a compile-time 4 or 8, so the compiler turns
+ * each loop into a few vector instructions. The per-lane arithmetic is
+ * model_kernel.h's, as vs_model_eval's; the branches of the scalar code are
+ * selects here (characteristic pieces, airborne, clamping), and the parts
+ * that cannot vectorise (the road's interval search, libm's sin/cos beyond
+ * the series' range) are short scalar loops per lane. Compiled with
+ * -ffp-contract=off like model.c (CMakeLists.txt): results are bit-identical
+ * to the scalar step's, whatever the instruction set. */
+#include "model_lanes.h"
+#include "model_kernel.h"
+
+#include <string.h>
+
+/* GCC on x86-64: one copy of the step per instruction set, chosen at load
+ * time by the CPU (ifunc); elsewhere the portable loops alone. */
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+#define LANES_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+#else
+#define LANES_CLONES
+#endif
+
+/* Each loop over the lanes is one vector operation: `omp simd` (only the
+ * pragma, -fopenmp-simd: no OpenMP run time) tells the compiler the lanes are
+ * independent; the arithmetic stays IEEE, in order. */
+#define LANE_LOOP _Pragma("omp simd")
+
+int vs_lanes_compatible(const vs_model *a, const vs_model *b)
+{
+    return a->route == b->route && a->speed == b->speed && a->tyre == VS_TYRE_POINT &&
+           b->tyre == VS_TYRE_POINT && a->wheel_equation == b->wheel_equation &&
+           a->n_axles == b->n_axles;
+}
+
+static void charac_set(vs_lane_charac *lc, int l, const vs_charac *ch)
+{
+    for (int k = 0; k < 4; k++)
+        lc->x[k][l] = ch->x[k + 1];
+    for (int k = 0; k < 6; k++)
+        lc->c[k][l] = ch->c[k];
+    lc->f2[l] = ch->f2;
+    lc->f3[l] = ch->f3;
+    lc->f4[l] = ch->f4;
+    lc->f5[l] = ch->f5;
+}
+
+void vs_lanes_set(vs_lanes *L, int l, const vs_model *m)
+{
+    const vs_vehicle *v = &m->veh;
+    L->cg_h[l] = v->cg_h;
+    L->cg_x[l] = v->cg_x;
+    L->inv_mass[l] = m->inv_mass;
+    L->inv_inertia[l] = m->inv_inertia;
+    for (int i = 0; i < m->n_axles; i++) {
+        const vs_axle *a = &v->axle[i];
+        vs_lane_axle *la = &L->axle[i];
+        la->radius[l] = a->tyre.radius;
+        la->initial[l] = a->tyre.initial;
+        la->inv_t[l] = m->inv_arm_length[i];
+        la->t_arm[l] = m->arm_length[i];
+        la->px[l] = m->pivot_x[i];
+        la->py[l] = m->pivot_y[i];
+        la->sign[l] = m->arm_sign[i];
+        la->arm_e[l] = a->arm_e;
+        la->mwg[l] = m->unsprung_weight[i];
+        la->inv_mw[l] = m->inv_unsprung[i];
+        la->tyre_count[l] = m->tyre_count[i];
+        la->sp_ratio[l] = a->spring.ratio;
+        la->sp_initial[l] = a->spring.initial;
+        la->sp_count[l] = m->spring_count[i];
+        la->bs_ratio[l] = a->bumpstop.ratio;
+        la->bs_initial[l] = a->bumpstop.initial;
+        la->bs_count[l] = m->bumpstop_count[i];
+        la->dm_ratio[l] = a->damper.ratio;
+        la->dm_count[l] = m->damper_count[i];
+        charac_set(&la->stiffness, l, &a->tyre.stiffness);
+        charac_set(&la->damping, l, &a->tyre.damping);
+        charac_set(&la->spring, l, &a->spring.ch);
+        charac_set(&la->bumpstop, l, &a->bumpstop.ch);
+        charac_set(&la->damper, l, &a->damper.ch);
+        L->cursor[i][l] = m->cursor[i];
+    }
+}
+
+void vs_lanes_init(vs_lanes *L, const vs_model *const *models, int n)
+{
+    memset(L, 0, sizeof *L);
+    L->n_lanes = n;
+    L->width = n <= 4 ? 4 : VS_LANES;
+    L->n_axles = models[0]->n_axles;
+    L->n_dof = models[0]->n_dof;
+    L->thesis = models[0]->wheel_equation == VS_WHEEL_THESIS;
+    L->route = models[0]->route;
+    L->speed = models[0]->speed;
+    for (int l = 0; l < VS_LANES; l++)
+        vs_lanes_set(L, l, models[l < n ? l : 0]);
+}
+
+/* vs_charac_eval of lane l's characteristic, as selects: the same piece and
+ * the same operations (the inner pieces c·x, the others F + c·(x − X)),
+ * every piece computed and one chosen by comparisons of doubles only (which
+ * the vectoriser turns into masks; int flags would not mix with them). */
+static inline __attribute__((always_inline)) double lane_charac(const vs_lane_charac *ch, int l,
+                                                                double x)
+{
+    const double x1 = ch->x[0][l], x2 = ch->x[1][l], x3 = ch->x[2][l], x4 = ch->x[3][l];
+    const double r2 = ch->c[2][l] * x, r1 = ch->f3[l] + ch->c[1][l] * (x - x2),
+                 r0 = ch->f2[l] + ch->c[0][l] * (x - x1);
+    const double r3 = ch->c[3][l] * x, r4 = ch->f4[l] + ch->c[4][l] * (x - x3),
+                 r5 = ch->f5[l] + ch->c[5][l] * (x - x4);
+    const double neg = x >= x2 ? r2 : x >= x1 ? r1 : r0;
+    const double pos = x < x3 ? r3 : x < x4 ? r4 : r5;
+    return x < 0.0 ? neg : pos;
+}
+
+/* Per-axle values the wheel equations need after the body's accelerations. */
+typedef struct {
+    double fe[VS_LANES], fw[VS_LANES], s_rel[VS_LANES], c_rel[VS_LANES], cb[VS_LANES];
+} axle_out;
+
+/* q̈ of every lane at time t from state y (model_eval of model.c, lane-wise);
+ * stage_bad[l]: the first axle out of reach (1-based) or 0. */
+static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict L, const int W,
+                                                             double t,
+                                                             const double (*restrict y)[VS_LANES],
+                                                             double (*restrict qdd)[VS_LANES],
+                                                             int *restrict stage_bad)
+{
+    const int n = L->n_dof, thesis = L->thesis;
+    const double speed = L->speed;
+    const double *q0 = y[0], *q1 = y[1], *qd0 = y[n], *qd1 = y[n + 1];
+    double st[VS_LANES], ct[VS_LANES], cy[VS_LANES], cx[VS_LANES];
+    double bf[VS_LANES], bm[VS_LANES];
+    axle_out ax[VS_MAX_AXLES];
+    LANE_LOOP for (int l = 0; l < W; l++) {
+        vs_kernel_sincos_poly(q1[l], &st[l], &ct[l]);
+        cy[l] = L->cg_h[l] + q0[l];         /* (2.7) */
+        cx[l] = speed * t - L->cg_x[l];     /* (2.8) */
+        bf[l] = 0.0;
+        bm[l] = 0.0;
+        stage_bad[l] = 0;
+    }
+    for (int l = 0; l < W; l++) /* beyond the series' range, libm, as small_sincos */
+        if (!(fabs(q1[l]) <= VS_KERNEL_SINCOS_POLY_MAX)) {
+            st[l] = sin(q1[l]);
+            ct[l] = cos(q1[l]);
+        }
+
+    for (int i = 0; i < L->n_axles; i++) {
+        vs_lane_axle *restrict a = &L->axle[i];
+        axle_out *restrict o = &ax[i];
+        const double *qi = y[2 + i], *qdi = y[n + 2 + i];
+        double wy[VS_LANES], sb[VS_LANES], xb[VS_LANES], defl[VS_LANES],
+            rate[VS_LANES], wx[VS_LANES], wvx[VS_LANES];
+        LANE_LOOP for (int l = 0; l < W; l++) {
+            vs_kernel_arm k;
+            int ok = vs_kernel_arm_eval(qi[l], qdi[l], qd0[l], qd1[l], cy[l], cx[l], st[l], ct[l],
+                                        speed, a->radius[l], a->initial[l], a->inv_t[l],
+                                        a->t_arm[l], a->px[l], a->py[l], a->sign[l], a->arm_e[l],
+                                        &k);
+            stage_bad[l] = !ok && stage_bad[l] == 0 ? i + 1 : stage_bad[l];
+            wy[l] = k.wy;
+            o->s_rel[l] = k.s_rel;
+            o->c_rel[l] = k.c_rel;
+            sb[l] = k.sb;
+            o->cb[l] = k.cb;
+            xb[l] = k.xb;
+            defl[l] = k.deflection;
+            rate[l] = k.rate;
+            wx[l] = k.wheel_x;
+            wvx[l] = k.wheel_vx;
+        }
+        /* the road under each wheel: the interval search, lane by lane */
+        double c0[VS_LANES], c1[VS_LANES], c2[VS_LANES], c3[VS_LANES], tt[VS_LANES];
+        if (L->route) {
+            for (int l = 0; l < W; l++) {
+                vs_route_piece p;
+                vs_route_piece_at(L->route, &L->cursor[i][l], wx[l], &p);
+                c0[l] = p.c[0];
+                c1[l] = p.c[1];
+                c2[l] = p.c[2];
+                c3[l] = p.c[3];
+                tt[l] = p.t;
+            }
+        } else {
+            LANE_LOOP for (int l = 0; l < W; l++)
+                c0[l] = c1[l] = c2[l] = c3[l] = tt[l] = 0.0;
+        }
+        double fw[VS_LANES];
+        LANE_LOOP for (int l = 0; l < W; l++) {
+            double h, slope;
+            vs_kernel_road(c0[l], c1[l], c2[l], c3[l], tt[l], &h, &slope);
+            /* the point follower (model.c tyre_force) */
+            double d = vs_kernel_point_deflection(wy[l], a->radius[l], h);
+            double rt = vs_kernel_point_rate(qdi[l], slope, wvx[l]);
+            double td = d > 0 ? 0.0 : d, tr = d > 0 ? 0.0 : rt; /* airborne: no contact */
+            fw[l] = vs_kernel_wheel_force(d, lane_charac(&a->stiffness, l, td),
+                                          lane_charac(&a->damping, l, tr), a->tyre_count[l], 1.0);
+        }
+        double fe[VS_LANES];
+        LANE_LOOP for (int l = 0; l < W; l++) { /* suspension forces (2.31-2.37) */
+            double fs = vs_kernel_element(
+                lane_charac(&a->spring, l, a->sp_ratio[l] * defl[l] + a->sp_initial[l]),
+                a->sp_count[l], a->sp_ratio[l]);
+            double fb = vs_kernel_element(
+                lane_charac(&a->bumpstop, l, a->bs_ratio[l] * defl[l] + a->bs_initial[l]),
+                a->bs_count[l], a->bs_ratio[l]);
+            double fd = vs_kernel_element(lane_charac(&a->damper, l, a->dm_ratio[l] * rate[l]),
+                                          a->dm_count[l], a->dm_ratio[l]);
+            fe[l] = fs + fd + fb;
+        }
+        LANE_LOOP for (int l = 0; l < W; l++) {
+            vs_kernel_arm k = {.s_rel = o->s_rel[l], .c_rel = o->c_rel[l], .sb = sb[l],
+                               .cb = o->cb[l], .xb = xb[l]};
+            double fa;
+            vs_kernel_loads(fe[l], fw[l], 0.0, 1.0, &k, a->mwg[l], ct[l], a->px[l], a->py[l], &fa,
+                            &bf[l], &bm[l]);
+            o->fe[l] = fe[l];
+            o->fw[l] = fw[l];
+        }
+    }
+
+    LANE_LOOP for (int l = 0; l < W; l++)
+        vs_kernel_body(bf[l], bm[l], L->inv_mass[l], L->inv_inertia[l], &qdd[0][l], &qdd[1][l]);
+    for (int i = 0; i < L->n_axles; i++) {
+        const vs_lane_axle *restrict a = &L->axle[i];
+        const axle_out *restrict o = &ax[i];
+        LANE_LOOP for (int l = 0; l < W; l++)
+            qdd[2 + i][l] = vs_kernel_wheel_acc(o->fe[l], o->fw[l], 0.0, 1.0, o->s_rel[l],
+                                                o->c_rel[l], o->cb[l], a->mwg[l], a->inv_mw[l],
+                                                a->px[l], a->py[l], st[l], ct[l], qdd[0][l],
+                                                qdd[1][l], thesis);
+    }
+}
+
+/* The derivative (q̇, q̈) of every lane; a lane's bad keeps its first stage's. */
+static inline __attribute__((always_inline)) void lanes_derivative(
+    vs_lanes *restrict L, const int W, double t, const double (*restrict y)[VS_LANES],
+    double (*restrict dy)[VS_LANES], int *restrict bad)
+{
+    const int n = L->n_dof;
+    int stage_bad[VS_LANES];
+    lanes_eval(L, W, t, y, dy + n, stage_bad);
+    for (int j = 0; j < n; j++)
+        LANE_LOOP for (int l = 0; l < W; l++)
+            dy[j][l] = y[n + j][l];
+    LANE_LOOP for (int l = 0; l < W; l++)
+        bad[l] = bad[l] ? bad[l] : stage_bad[l];
+}
+
+/* vs_model_rk4_step_from, lane-wise, with the same operations in the same order. */
+static inline __attribute__((always_inline)) void lanes_rk4(vs_lanes *restrict L, const int W,
+                                                            double t, double dt,
+                                                            double (*restrict y)[VS_LANES],
+                                                            const double (*restrict k1q)[VS_LANES],
+                                                            int *restrict bad)
+{
+    const int n = L->n_dof, n2 = 2 * n;
+    double k1[2 * VS_MAX_DOF][VS_LANES], k2[2 * VS_MAX_DOF][VS_LANES],
+        k3[2 * VS_MAX_DOF][VS_LANES], k4[2 * VS_MAX_DOF][VS_LANES], mid[2 * VS_MAX_DOF][VS_LANES];
+    LANE_LOOP for (int l = 0; l < W; l++)
+        bad[l] = 0;
+    if (k1q) {
+        for (int j = 0; j < n; j++)
+            LANE_LOOP for (int l = 0; l < W; l++) {
+                k1[j][l] = y[n + j][l];
+                k1[n + j][l] = k1q[j][l];
+            }
+    } else {
+        lanes_derivative(L, W, t, (const double (*)[VS_LANES])y, k1, bad);
+    }
+    for (int j = 0; j < n2; j++)
+        LANE_LOOP for (int l = 0; l < W; l++)
+            mid[j][l] = y[j][l] + 0.5 * dt * k1[j][l];
+    lanes_derivative(L, W, t + 0.5 * dt, (const double (*)[VS_LANES])mid, k2, bad);
+    for (int j = 0; j < n2; j++)
+        LANE_LOOP for (int l = 0; l < W; l++)
+            mid[j][l] = y[j][l] + 0.5 * dt * k2[j][l];
+    lanes_derivative(L, W, t + 0.5 * dt, (const double (*)[VS_LANES])mid, k3, bad);
+    for (int j = 0; j < n2; j++)
+        LANE_LOOP for (int l = 0; l < W; l++)
+            mid[j][l] = y[j][l] + dt * k3[j][l];
+    lanes_derivative(L, W, t + dt, (const double (*)[VS_LANES])mid, k4, bad);
+    for (int j = 0; j < n2; j++)
+        LANE_LOOP for (int l = 0; l < W; l++)
+            y[j][l] += dt / 6.0 * (k1[j][l] + 2.0 * k2[j][l] + 2.0 * k3[j][l] + k4[j][l]);
+}
+
+LANES_CLONES static void lanes_rk4_w4(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
+                                      const double (*k1)[VS_LANES], int *bad)
+{
+    lanes_rk4(L, 4, t, dt, y, k1, bad);
+}
+
+LANES_CLONES static void lanes_rk4_w8(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
+                                      const double (*k1)[VS_LANES], int *bad)
+{
+    lanes_rk4(L, VS_LANES, t, dt, y, k1, bad);
+}
+
+void vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
+                       const double (*k1)[VS_LANES], int *bad)
+{
+    if (L->width == 4)
+        lanes_rk4_w4(L, t, dt, y, k1, bad);
+    else
+        lanes_rk4_w8(L, t, dt, y, k1, bad);
+}
+
+const char *vs_lanes_isa(void)
+{
+#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
+    __builtin_cpu_init();
+    if (__builtin_cpu_supports("avx512f"))
+        return "avx512f";
+    if (__builtin_cpu_supports("avx2"))
+        return "avx2";
+#endif
+    return "default";
+}
