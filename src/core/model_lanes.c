@@ -120,12 +120,13 @@ typedef struct {
 } axle_out;
 
 /* q̈ of every lane at time t from state y (model_eval of model.c, lane-wise);
- * stage_bad[l]: the first axle out of reach (1-based) or 0. */
+ * stage_bad[l]: the first axle out of reach (1-based) or 0 (a double: the
+ * lanes' loops then hold doubles only, whole vectors). */
 static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict L, const int W,
                                                              double t,
                                                              const double (*restrict y)[VS_LANES],
                                                              double (*restrict qdd)[VS_LANES],
-                                                             int *restrict stage_bad)
+                                                             double *restrict stage_bad)
 {
     const int n = L->n_dof, thesis = L->thesis;
     const double speed = L->speed;
@@ -139,7 +140,7 @@ static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict 
         cx[l] = speed * t - L->cg_x[l];     /* (2.8) */
         bf[l] = 0.0;
         bm[l] = 0.0;
-        stage_bad[l] = 0;
+        stage_bad[l] = 0.0;
     }
     for (int l = 0; l < W; l++) /* beyond the series' range, libm, as small_sincos */
         if (!(fabs(q1[l]) <= VS_KERNEL_SINCOS_POLY_MAX)) {
@@ -159,7 +160,7 @@ static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict 
                                         speed, a->radius[l], a->initial[l], a->inv_t[l],
                                         a->t_arm[l], a->px[l], a->py[l], a->sign[l], a->arm_e[l],
                                         &k);
-            stage_bad[l] = !ok && stage_bad[l] == 0 ? i + 1 : stage_bad[l];
+            stage_bad[l] = ok || stage_bad[l] != 0.0 ? stage_bad[l] : (double)(i + 1);
             wy[l] = k.wy;
             o->s_rel[l] = k.s_rel;
             o->c_rel[l] = k.c_rel;
@@ -187,7 +188,6 @@ static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict 
             LANE_LOOP for (int l = 0; l < W; l++)
                 c0[l] = c1[l] = c2[l] = c3[l] = tt[l] = 0.0;
         }
-        double fw[VS_LANES];
         LANE_LOOP for (int l = 0; l < W; l++) {
             double h, slope;
             vs_kernel_road(c0[l], c1[l], c2[l], c3[l], tt[l], &h, &slope);
@@ -195,11 +195,10 @@ static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict 
             double d = vs_kernel_point_deflection(wy[l], a->radius[l], h);
             double rt = vs_kernel_point_rate(qdi[l], slope, wvx[l]);
             double td = d > 0 ? 0.0 : d, tr = d > 0 ? 0.0 : rt; /* airborne: no contact */
-            fw[l] = vs_kernel_wheel_force(d, lane_charac(&a->stiffness, l, td),
-                                          lane_charac(&a->damping, l, tr), a->tyre_count[l], 1.0);
-        }
-        double fe[VS_LANES];
-        LANE_LOOP for (int l = 0; l < W; l++) { /* suspension forces (2.31-2.37) */
+            double fw = vs_kernel_wheel_force(d, lane_charac(&a->stiffness, l, td),
+                                              lane_charac(&a->damping, l, tr), a->tyre_count[l],
+                                              1.0);
+            /* suspension forces (2.31-2.37) */
             double fs = vs_kernel_element(
                 lane_charac(&a->spring, l, a->sp_ratio[l] * defl[l] + a->sp_initial[l]),
                 a->sp_count[l], a->sp_ratio[l]);
@@ -208,16 +207,14 @@ static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict 
                 a->bs_count[l], a->bs_ratio[l]);
             double fd = vs_kernel_element(lane_charac(&a->damper, l, a->dm_ratio[l] * rate[l]),
                                           a->dm_count[l], a->dm_ratio[l]);
-            fe[l] = fs + fd + fb;
-        }
-        LANE_LOOP for (int l = 0; l < W; l++) {
+            double fe = fs + fd + fb;
             vs_kernel_arm k = {.s_rel = o->s_rel[l], .c_rel = o->c_rel[l], .sb = sb[l],
                                .cb = o->cb[l], .xb = xb[l]};
             double fa;
-            vs_kernel_loads(fe[l], fw[l], 0.0, 1.0, &k, a->mwg[l], ct[l], a->px[l], a->py[l], &fa,
+            vs_kernel_loads(fe, fw, 0.0, 1.0, &k, a->mwg[l], ct[l], a->px[l], a->py[l], &fa,
                             &bf[l], &bm[l]);
-            o->fe[l] = fe[l];
-            o->fw[l] = fw[l];
+            o->fe[l] = fe;
+            o->fw[l] = fw;
         }
     }
 
@@ -240,13 +237,13 @@ static inline __attribute__((always_inline)) void lanes_derivative(
     double (*restrict dy)[VS_LANES], int *restrict bad)
 {
     const int n = L->n_dof;
-    int stage_bad[VS_LANES];
+    double stage_bad[VS_LANES];
     lanes_eval(L, W, t, y, dy + n, stage_bad);
     for (int j = 0; j < n; j++)
         LANE_LOOP for (int l = 0; l < W; l++)
             dy[j][l] = y[n + j][l];
     LANE_LOOP for (int l = 0; l < W; l++)
-        bad[l] = bad[l] ? bad[l] : stage_bad[l];
+        bad[l] = bad[l] ? bad[l] : (int)stage_bad[l];
 }
 
 /* vs_model_rk4_step_from, lane-wise, with the same operations in the same order. */
