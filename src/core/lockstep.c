@@ -73,17 +73,17 @@ static void load_states(group *g)
 static void check_step(group *g)
 {
     const int n2 = 2 * g->run[0].m.n_dof;
-    int finite[VS_LANES];
+    double finite[VS_LANES]; /* doubles and selects: one vector loop */
     for (int l = 0; l < VS_LANES; l++)
-        finite[l] = 1;
+        finite[l] = 1.0;
     for (int j = 0; j < n2; j++)
         for (int l = 0; l < VS_LANES; l++)
-            finite[l] &= fabs(g->y[j][l]) <= DBL_MAX;
+            finite[l] = fabs(g->y[j][l]) <= DBL_MAX ? finite[l] : 0.0;
     for (int l = 0; l < g->n; l++) {
         if (!g->alive[l])
             continue;
         vs_sim_run *s = &g->run[l];
-        if (!g->bad[l] && finite[l]) {
+        if (!g->bad[l] && finite[l] != 0.0) {
             s->step++;
             continue;
         }
@@ -127,7 +127,7 @@ static void integrate(group *g)
             for (int l = 0; l < g->n; l++)
                 if (g->alive[l])
                     step = g->run[l].step; /* the same in every running lane */
-            memcpy(g->last, g->y, sizeof g->y);
+            memcpy(g->last, g->y, (size_t)n2 * sizeof g->y[0]);
             vs_lanes_rk4_step(&g->lanes, (double)step * dt, dt, g->y,
                               sub == 0 ? (const double (*)[VS_LANES])g->k1 : NULL, g->bad);
             check_step(g);

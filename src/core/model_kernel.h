@@ -21,14 +21,23 @@
 /* sin and cos of the pitch angle for |x| <= 0.25 rad by Taylor series (the
  * first omitted terms, θ^13/13! and θ^14/14!, are below 2.5e-18 there: the
  * sums are exact to rounding, within an ulp or two of libm's); the callers
- * take libm beyond. Saves the call and its argument reduction. */
+ * take libm beyond. Saves the call and its argument reduction. The sums go
+ * by Estrin's scheme (pairs of terms in parallel, then powers of u = x²), not
+ * Horner's: every evaluation waits for sin θ and cos θ, and this halves the
+ * chain of dependent multiply-adds (issue 18's profile: 8-10 % of the step on
+ * the series, as latency). */
 VS_KERNEL void vs_kernel_sincos_poly(double x, double *s, double *c)
 {
-    double x2 = x * x;
-    *s = x + x * x2 * (-1.0 / 6 + x2 * (1.0 / 120 + x2 * (-1.0 / 5040 + x2 * (1.0 / 362880 +
-         x2 * (-1.0 / 39916800)))));
-    *c = 1.0 + x2 * (-0.5 + x2 * (1.0 / 24 + x2 * (-1.0 / 720 + x2 * (1.0 / 40320 +
-         x2 * (-1.0 / 3628800 + x2 * (1.0 / 479001600))))));
+    const double u = x * x, u2 = u * u, u4 = u2 * u2;
+    /* sin x = x + x·u·(s0 + s1·u + s2·u² + s3·u³ + s4·u⁴) */
+    const double s01 = -1.0 / 6 + u * (1.0 / 120), s23 = -1.0 / 5040 + u * (1.0 / 362880);
+    const double ps = s01 + u2 * (s23 + u2 * (-1.0 / 39916800));
+    /* cos x = 1 + u·(c0 + c1·u + ... + c5·u⁵) */
+    const double c01 = -0.5 + u * (1.0 / 24), c23 = -1.0 / 720 + u * (1.0 / 40320),
+                 c45 = -1.0 / 3628800 + u * (1.0 / 479001600);
+    const double pc = (c01 + u2 * c23) + u4 * c45;
+    *s = x + x * u * ps;
+    *c = 1.0 + u * pc;
 }
 #define VS_KERNEL_SINCOS_POLY_MAX 0.25
 
@@ -60,11 +69,15 @@ VS_KERNEL int vs_kernel_arm_eval(double qi, double qdi, double qd0, double theta
     int ok = fabs(rhs) <= 1.0;
     rhs = ok ? rhs : (rhs > 0 ? 1.0 : -1.0);
     double s_rel = rhs, c_rel = arm_sign * sqrt(1.0 - rhs * rhs);
+    /* 1/cos(β − θ) at once, beside the chain below that needs only c_rel:
+     * the division no longer waits for it (the profile's largest single
+     * cost, ~14 % of the step, was this division's latency) */
+    double inv_c = 1.0 / c_rel;
     double sb = st * c_rel + ct * s_rel, cb = ct * c_rel - st * s_rel; /* β = θ + rel */
     double xb = px + t_arm * cb, yb = py + t_arm * sb; /* wheel centre, body frame */
     /* exact rates: differentiate the circle constraint and the world height */
     double lever = xb * ct + yb * st;
-    double tbetad = (qdi - qd0 + thetad * lever) / c_rel;
+    double tbetad = (qdi - qd0 + thetad * lever) * inv_c;
     o->wy = wy;
     o->s_rel = s_rel;
     o->c_rel = c_rel;

@@ -94,6 +94,7 @@ int main(int argc, char **argv)
         return 0;
     }
     int n_rows = (int)(sizeof reference / sizeof *reference), identical = 0, bump_rows = 0;
+    double worst = 0; /* largest |got − want| / scale, reported */
     CHECK(n_rows == N_CASES * N_CHANNELS * N_INSTANTS);
     for (int r = 0; r < n_rows; r++) {
         const ref_row *row = &reference[r];
@@ -103,11 +104,14 @@ int main(int argc, char **argv)
         double tol = 1e-12 * fmax(fabs(row->value), channel_max(run, idx));
         CHECK_NEAR(got, row->value, tol);
         identical += got == row->value;
+        if (got != row->value)
+            worst = fmax(worst, fabs(got - row->value) / fmax(fabs(row->value), channel_max(run, idx)));
         bump_rows += strstr(channels[row->ch], "bumpstop") && row->value != 0;
     }
     CHECK(bump_rows >= 8); /* the bump stops are hit in every case */
-    printf("test_step_reference: %d of %d rows bit-identical, %d with a bump stop in contact\n",
-           identical, n_rows, bump_rows);
+    printf("test_step_reference: %d of %d rows bit-identical, %d with a bump stop in contact; "
+           "largest difference %.2g of the channel's scale (tolerance 1e-12)\n",
+           identical, n_rows, bump_rows, worst);
     for (int c = 0; c < N_CASES; c++)
         vs_run_free(runs[c]);
     return check_summary("test_step_reference");
