@@ -25,6 +25,7 @@
  * pragma, -fopenmp-simd: no OpenMP run time) tells the compiler the lanes are
  * independent; the arithmetic stays IEEE, in order. */
 #define LANE_LOOP _Pragma("omp simd")
+#define LANE_LOOP_SUM_MOVED _Pragma("omp simd reduction(+:moved)")
 
 int vs_lanes_compatible(const vs_model *a, const vs_model *b)
 {
@@ -80,6 +81,8 @@ void vs_lanes_set(vs_lanes *L, int l, const vs_model *m)
         charac_set(&la->bumpstop, l, &a->bumpstop.ch);
         charac_set(&la->damper, l, &a->damper.ch);
         L->cursor[i][l] = m->cursor[i];
+        L->road[i].lo[l] = INFINITY; /* no piece yet: the first query finds it */
+        L->road[i].hi[l] = -INFINITY;
     }
 }
 
@@ -112,6 +115,36 @@ static inline __attribute__((always_inline)) double lane_charac(const vs_lane_ch
     const double neg = x >= x2 ? r2 : x >= x1 ? r1 : r0;
     const double pos = x < x3 ? r3 : x < x4 ? r4 : r5;
     return x < 0.0 ? neg : pos;
+}
+
+/* Lane l's road piece under axle i's wheel at x (vs_route_piece_at; the
+ * level road without a route), and the x range over which it holds. */
+static void lane_road_find(vs_lanes *L, int i, int l, double x)
+{
+    struct vs_lane_road *rd = &L->road[i];
+    vs_route_piece p = {{0.0, 0.0, 0.0, 0.0}, 0.0};
+    const vs_route *r = L->route;
+    int off = r ? vs_route_piece_at(r, &L->cursor[i][l], x, &p) : 2;
+    for (int k = 0; k < 4; k++)
+        rd->c[k][l] = p.c[k];
+    rd->level[l] = off ? 1.0 : 0.0;
+    rd->origin[l] = off ? 0.0 : x - p.t; /* = x[i] exactly: p.t = x − x[i] */
+    if (off == 2) { /* no route: level at 0 everywhere */
+        rd->lo[l] = -INFINITY;
+        rd->hi[l] = INFINITY;
+    } else if (off < 0) {
+        rd->lo[l] = -INFINITY;
+        rd->hi[l] = r->x[0];
+    } else if (off > 0) {
+        rd->lo[l] = nextafter(r->x[r->n - 1], INFINITY); /* x > x[n-1] */
+        rd->hi[l] = INFINITY;
+    } else {
+        size_t k = L->cursor[i][l].i;
+        int inside = k + 1 < r->n && r->x[k] <= x && x < r->x[k + 1];
+        rd->origin[l] = r->x[k];
+        rd->lo[l] = inside ? r->x[k] : INFINITY; /* the end point: not cached */
+        rd->hi[l] = inside ? r->x[k + 1] : -INFINITY;
+    }
 }
 
 /* Per-axle values the wheel equations need after the body's accelerations. */
@@ -172,25 +205,20 @@ static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict 
             wx[l] = k.wheel_x;
             wvx[l] = k.wheel_vx;
         }
-        /* the road under each wheel: the interval search, lane by lane */
-        double c0[VS_LANES], c1[VS_LANES], c2[VS_LANES], c3[VS_LANES], tt[VS_LANES];
-        if (L->route) {
-            for (int l = 0; l < W; l++) {
-                vs_route_piece p;
-                vs_route_piece_at(L->route, &L->cursor[i][l], wx[l], &p);
-                c0[l] = p.c[0];
-                c1[l] = p.c[1];
-                c2[l] = p.c[2];
-                c3[l] = p.c[3];
-                tt[l] = p.t;
-            }
-        } else {
-            LANE_LOOP for (int l = 0; l < W; l++)
-                c0[l] = c1[l] = c2[l] = c3[l] = tt[l] = 0.0;
-        }
+        /* the road under each wheel: its piece while the wheel stays on it
+         * (a vector test), else the interval search, lane by lane */
+        struct vs_lane_road *restrict rd = &L->road[i];
+        double moved = 0.0;
+        LANE_LOOP_SUM_MOVED for (int l = 0; l < W; l++)
+            moved += rd->lo[l] <= wx[l] && wx[l] < rd->hi[l] ? 0.0 : 1.0;
+        if (moved > 0.0)
+            for (int l = 0; l < W; l++)
+                if (!(rd->lo[l] <= wx[l] && wx[l] < rd->hi[l]))
+                    lane_road_find(L, i, l, wx[l]);
         LANE_LOOP for (int l = 0; l < W; l++) {
             double h, slope;
-            vs_kernel_road(c0[l], c1[l], c2[l], c3[l], tt[l], &h, &slope);
+            double tt = rd->level[l] > 0.0 ? 0.0 : wx[l] - rd->origin[l];
+            vs_kernel_road(rd->c[0][l], rd->c[1][l], rd->c[2][l], rd->c[3][l], tt, &h, &slope);
             /* the point follower (model.c tyre_force) */
             double d = vs_kernel_point_deflection(wy[l], a->radius[l], h);
             double rt = vs_kernel_point_rate(qdi[l], slope, wvx[l]);

@@ -47,6 +47,11 @@ typedef struct vs_lanes {
     double cg_h[VS_LANES], cg_x[VS_LANES], inv_mass[VS_LANES], inv_inertia[VS_LANES];
     vs_lane_axle axle[VS_MAX_AXLES];
     vs_route_cursor cursor[VS_MAX_AXLES][VS_LANES];
+    /* each wheel's road piece (vs_route_piece) while x stays in [lo, hi):
+     * coefficients, origin, and level (1: off the profile, t = 0) */
+    struct vs_lane_road {
+        double lo[VS_LANES], hi[VS_LANES], c[4][VS_LANES], origin[VS_LANES], level[VS_LANES];
+    } road[VS_MAX_AXLES];
 } vs_lanes;
 
 /* Can models a and b share lanes? Same route, speed, tyre (the point
