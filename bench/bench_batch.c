@@ -92,9 +92,7 @@ static double sims_per_second(const vs_route *road, int size, int batched)
     for (int rep = 0; rep < 3; rep++) {
         double t0 = cpu_now();
         if (batched) {
-            double w0 = t0;
             vs_simulate_many(jobs, size, pool, res, &err);
-            (void)w0;
         } else {
             for (int k = 0; k < size; k++)
                 res[k].status = vs_simulate(jobs[k].vehicle, road, &jobs[k].options, &res[k].run,

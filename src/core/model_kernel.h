@@ -94,12 +94,15 @@ VS_KERNEL int vs_kernel_arm_eval(double qi, double qdi, double qd0, double theta
 }
 
 /* The road's cubic at t from its interval's left knot (route.h, poly): height
- * and slope by Horner. */
+ * and slope, each as two pairs of terms joined by t² (Estrin's scheme: two
+ * dependent multiply-adds fewer than Horner's on the path from the wheel's
+ * position to its force). */
 VS_KERNEL void vs_kernel_road(double c0, double c1, double c2, double c3, double t, double *h,
                               double *slope)
 {
-    *h = c0 + t * (c1 + t * (c2 + t * c3));
-    *slope = c1 + t * (2.0 * c2 + t * (3.0 * c3));
+    const double t2 = t * t;
+    *h = (c0 + t * c1) + t2 * (c2 + t * c3);
+    *slope = (c1 + t * (2.0 * c2)) + t2 * (3.0 * c3);
 }
 
 /* The point follower's tyre deflection (2.22): > 0 is airborne. */
