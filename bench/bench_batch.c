@@ -130,6 +130,14 @@ int main(void)
                l8 = step_ns(road, axles, 8);
         printf("%-6d %10.1f %12.1f %12.1f %10.2f %10.2f\n", axles, s, l4, l8, s / l4, s / l8);
     }
+    printf("\nper instruction set (2 axles): CPU ns per simulation-step\n");
+    const char *isas[] = {"avx512f", "avx2", "default"};
+    for (int k = 0; k < 3; k++)
+        if (vs_lanes_use_isa(isas[k]))
+            printf("%-8s 4 lanes %6.1f   8 lanes %6.1f\n", isas[k], step_ns(road, 2, 4),
+                   step_ns(road, 2, 8));
+    for (int k = 0; k < 3 && !vs_lanes_use_isa(isas[k]); k++)
+        ; /* back to the best the processor has */
     printf("\nsimulations (2 axles, 10 s) per core-second, vs_simulate_many on 1 worker "
            "against vs_simulate one at a time\n");
     printf("%-6s %12s %12s %8s\n", "batch", "one-by-one", "batched", "x");

@@ -13,12 +13,13 @@
 
 #include <string.h>
 
-/* GCC on x86-64: one copy of the step per instruction set, chosen at load
- * time by the CPU (ifunc); elsewhere the portable loops alone. */
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
-#define LANES_CLONES __attribute__((target_clones("avx512f", "avx2", "default")))
+/* GCC or clang on x86-64: one copy of the step per instruction set, the best
+ * the processor has chosen at run time (__builtin_cpu_supports); elsewhere
+ * the portable loops alone. */
+#if defined(__GNUC__) && defined(__x86_64__)
+#define LANES_X86 1
 #else
-#define LANES_CLONES
+#define LANES_X86 0
 #endif
 
 /* Each loop over the lanes is one vector operation: `omp simd` (only the
@@ -312,35 +313,79 @@ static inline __attribute__((always_inline)) void lanes_rk4(vs_lanes *restrict L
             y[j][l] += dt / 6.0 * (k1[j][l] + 2.0 * k2[j][l] + 2.0 * k3[j][l] + k4[j][l]);
 }
 
-LANES_CLONES static void lanes_rk4_w4(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
-                                      const double (*k1)[VS_LANES], int *bad)
+/* One copy of the step per instruction set and width; the loops are the same
+ * C, so each copy does the same IEEE operations in the same order. */
+#define LANES_STEPS(suffix, attr)                                                               \
+    attr static void step4_##suffix(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],   \
+                                    const double (*k1)[VS_LANES], int *bad)                     \
+    {                                                                                           \
+        lanes_rk4(L, 4, t, dt, y, k1, bad);                                                     \
+    }                                                                                           \
+    attr static void step8_##suffix(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],   \
+                                    const double (*k1)[VS_LANES], int *bad)                     \
+    {                                                                                           \
+        lanes_rk4(L, VS_LANES, t, dt, y, k1, bad);                                              \
+    }
+LANES_STEPS(default, )
+#if LANES_X86
+LANES_STEPS(avx2, __attribute__((target("avx2"))))
+LANES_STEPS(avx512f, __attribute__((target("avx512f"))))
+#endif
+
+typedef void lanes_step(vs_lanes *, double, double, double (*)[VS_LANES], const double (*)[VS_LANES],
+                        int *);
+static const struct {
+    const char *name;
+    lanes_step *step4, *step8;
+} isas[] = {
+#if LANES_X86
+    {"avx512f", step4_avx512f, step8_avx512f},
+    {"avx2", step4_avx2, step8_avx2},
+#endif
+    {"default", step4_default, step8_default},
+};
+#define N_ISAS ((int)(sizeof isas / sizeof *isas))
+
+/* The best the processor has, at or below the cap (vs_lanes_use_isa). */
+static int isa_cap = 0;
+
+static int isa_available(int k)
 {
-    lanes_rk4(L, 4, t, dt, y, k1, bad);
+#if LANES_X86
+    if (strcmp(isas[k].name, "avx512f") == 0)
+        return __builtin_cpu_supports("avx512f");
+    if (strcmp(isas[k].name, "avx2") == 0)
+        return __builtin_cpu_supports("avx2");
+#endif
+    return strcmp(isas[k].name, "default") == 0;
 }
 
-LANES_CLONES static void lanes_rk4_w8(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
-                                      const double (*k1)[VS_LANES], int *bad)
+static int isa_index(void)
 {
-    lanes_rk4(L, VS_LANES, t, dt, y, k1, bad);
+    for (int k = isa_cap; k < N_ISAS; k++)
+        if (isa_available(k))
+            return k;
+    return N_ISAS - 1;
+}
+
+int vs_lanes_use_isa(const char *name)
+{
+    for (int k = 0; k < N_ISAS; k++)
+        if (strcmp(isas[k].name, name) == 0 && isa_available(k)) {
+            isa_cap = k;
+            return 1;
+        }
+    return 0;
 }
 
 void vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
                        const double (*k1)[VS_LANES], int *bad)
 {
-    if (L->width == 4)
-        lanes_rk4_w4(L, t, dt, y, k1, bad);
-    else
-        lanes_rk4_w8(L, t, dt, y, k1, bad);
+    int k = isa_index();
+    (L->width == 4 ? isas[k].step4 : isas[k].step8)(L, t, dt, y, k1, bad);
 }
 
 const char *vs_lanes_isa(void)
 {
-#if defined(__GNUC__) && !defined(__clang__) && defined(__x86_64__) && defined(__ELF__)
-    __builtin_cpu_init();
-    if (__builtin_cpu_supports("avx512f"))
-        return "avx512f";
-    if (__builtin_cpu_supports("avx2"))
-        return "avx2";
-#endif
-    return "default";
+    return isas[isa_index()].name;
 }

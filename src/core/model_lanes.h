@@ -77,7 +77,12 @@ void vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
                        const double (*k1)[VS_LANES], int *bad);
 
 /* The instruction set the lane loops run with here ("avx512f", "avx2" or
- * "default"), for benchmarks' reports. */
+ * "default": SSE2 on x86-64, the compiler's baseline elsewhere), for reports. */
 const char *vs_lanes_isa(void);
+
+/* Run the lanes with instruction set `name` at most (tests compare every one
+ * the processor has). Returns 0, changing nothing, when the processor lacks
+ * it. Not thread-safe: call it while no batch runs. */
+int vs_lanes_use_isa(const char *name);
 
 #endif

@@ -5,7 +5,8 @@
  * batches (other routes, tyres, speeds, axle counts), a lane that goes out of
  * its arm's reach, a lane that blows up (RK4 unstable), a refused vehicle and
  * one without an equilibrium in a group, a pitch beyond the sin/cos series, on no
- * pool and on pools of 1 and 2 workers, and the same again on a second run.
+ * pool and on pools of 1 and 2 workers, and the same again on a second run;
+ * all of it with each instruction set the processor has (AVX-512, AVX2, SSE2).
  * The reference is vs_simulate, the scalar path verified by test_model.c and
  * test_step_reference.c; nothing here is compared with values the lanes made. */
 #include "batch.h"
@@ -222,9 +223,20 @@ static void test_lockstep_direct(void)
 
 int main(void)
 {
-    printf("lanes run with: %s\n", vs_lanes_isa());
-    test_lockstep_direct();
-    test_groups();
-    test_mixed();
+    /* every instruction set this processor has: the same runs from each */
+    const char *isas[] = {"avx512f", "avx2", "default"};
+    int tried = 0;
+    for (int k = 0; k < 3; k++) {
+        if (!vs_lanes_use_isa(isas[k]))
+            continue;
+        CHECK(strcmp(vs_lanes_isa(), isas[k]) == 0);
+        printf("lanes run with: %s\n", vs_lanes_isa());
+        tried++;
+        test_lockstep_direct();
+        test_groups();
+        test_mixed();
+    }
+    CHECK(tried >= 1 && vs_lanes_use_isa("default"));
+    CHECK(!vs_lanes_use_isa("sse9"));
     return check_summary("test_batch_lockstep");
 }
