@@ -12,7 +12,7 @@
 #include "batch.h"
 #include "equilibrium.h"
 #include "model_lanes.h"
-#include "road_gen.h"
+#include "bench_road.h"
 #include "../tests/c/vehicles.h"
 
 static double cpu_now(void)
@@ -109,18 +109,9 @@ static double sims_per_second(const vs_route *road, int size, int batched)
 
 int main(void)
 {
-    vs_iso8608 p = {.length = 2200, .dx = 0.05, .n_min = 0.01, .n_max = 4, .fade = 5,
-                    .lead_in = 10, .run_out = 20, .seed = 2200};
-    vs_error err;
-    vs_iso8608_class_gd("D", &p.gd_n0, &err);
-    vs_profile prof;
-    vs_route *road;
-    if (vs_road_iso8608(&p, &prof, &err) != VS_OK ||
-        vs_route_from_profile(&prof, VS_ROUTE_REFUSE, "bench road", &road, &err) != VS_OK) {
-        fprintf(stderr, "%s\n", err.message);
+    vs_route *road = bench_road();
+    if (!road)
         return 1;
-    }
-    vs_profile_free(&prof);
     printf("lock-step lanes with %s; CPU ns per simulation-step (RK4, 4 evaluations)\n",
            vs_lanes_isa());
     printf("%-6s %10s %12s %12s %10s %10s\n", "axles", "scalar", "4 lanes", "8 lanes",

@@ -10,7 +10,7 @@
 
 #include "equilibrium.h"
 #include "pool.h"
-#include "road_gen.h"
+#include "bench_road.h"
 #include "run.h"
 #include "../tests/c/vehicles.h"
 
@@ -77,18 +77,10 @@ static void batch_job(void *ctx, int i)
 
 int main(void)
 {
-    vs_iso8608 p = {.length = 2200, .dx = 0.05, .n_min = 0.01, .n_max = 4, .fade = 5,
-                    .lead_in = 10, .run_out = 20, .seed = 2200};
-    vs_error err;
-    vs_iso8608_class_gd("D", &p.gd_n0, &err);
-    vs_profile prof;
-    vs_route *road;
-    if (vs_road_iso8608(&p, &prof, &err) != VS_OK ||
-        vs_route_from_profile(&prof, VS_ROUTE_REFUSE, "bench road", &road, &err) != VS_OK) {
-        fprintf(stderr, "%s\n", err.message);
+    vs_route *road = bench_road();
+    if (!road)
         return 1;
-    }
-    vs_profile_free(&prof);
+    vs_error err;
     printf("%-7s %12s %14s %16s %18s\n", "axles", "ns/step", "ns/eval", "sim s / wall s",
            "bare CPU ns/step");
     for (int n = 2; n <= 4; n++) {
