@@ -4,8 +4,9 @@
  * each loop into a few vector instructions. The per-lane arithmetic is
  * model_kernel.h's, as vs_model_eval's; the branches of the scalar code are
  * selects here (characteristic pieces, airborne, clamping), and the parts
- * that cannot vectorise (the road's interval search, libm's sin/cos beyond
- * the series' range) are short scalar loops per lane. Compiled with
+ * that cannot vectorise are short scalar loops per lane, run only when
+ * needed: the road's interval search when a wheel has left the piece cached
+ * for it (a vector test), libm's sin/cos beyond the series' range. Compiled with
  * -ffp-contract=off like model.c (CMakeLists.txt): results are bit-identical
  * to the scalar step's, whatever the instruction set. */
 #include "model_lanes.h"
@@ -129,7 +130,7 @@ static void lane_road_find(vs_lanes *L, int i, int l, double x)
     for (int k = 0; k < 4; k++)
         rd->c[k][l] = p.c[k];
     rd->level[l] = off ? 1.0 : 0.0;
-    rd->origin[l] = off ? 0.0 : x - p.t; /* = x[i] exactly: p.t = x − x[i] */
+    rd->origin[l] = 0.0; /* off the profile t = 0, whatever x */
     if (off == 2) { /* no route: level at 0 everywhere */
         rd->lo[l] = -INFINITY;
         rd->hi[l] = INFINITY;
@@ -142,7 +143,7 @@ static void lane_road_find(vs_lanes *L, int i, int l, double x)
     } else {
         size_t k = L->cursor[i][l].i;
         int inside = k + 1 < r->n && r->x[k] <= x && x < r->x[k + 1];
-        rd->origin[l] = r->x[k];
+        rd->origin[l] = r->x[k]; /* t = x − x[k], as the piece's */
         rd->lo[l] = inside ? r->x[k] : INFINITY; /* the end point: not cached */
         rd->hi[l] = inside ? r->x[k + 1] : -INFINITY;
     }
