@@ -7,7 +7,10 @@
  * bit-identical to vs_simulate called job after job, whatever the pool's
  * number of workers or their scheduling. The Lua binding
  * (core.run.simulate_many), the studies' scenarios and the n + 1 points of a
- * finite-difference gradient all come through here.
+ * finite-difference gradient all come through here. Jobs that differ only in
+ * the vehicle's parameters and initial perturbation (same route, options,
+ * number of axles; point-follower tyre) are integrated in lock step, up to
+ * VS_LANES at a time across SIMD lanes (lockstep.h), with the same bits.
  *
  *   vs_pool *pool = vs_pool_new(0);                 (one thread per processor)
  *   vs_sim_job jobs[2] = {{v, road, o}, {v, road, o2}};
