@@ -370,7 +370,8 @@ local STUDY_FIELDS = set { "vehicle", "scenarios", "variables", "objective", "cr
                            "equilibrium", "method", "options", "output", "resume", "progress", "workers" }
 local OPTION_NAMES = { dx = "fd_step", max_step = "delta", eps_x = "eps_x", eps_g = "eps_g", xmu = "xmu",
                        xmumax = "xmumax", max_steps = "max_steps", max_evaluations = "max_evaluations",
-                       feasibility = "feasibility", noise = "noise", eps_f = "eps_f", curvature = "curvature" }
+                       feasibility = "feasibility", noise = "noise", eps_f = "eps_f", curvature = "curvature",
+                       saddle = "saddle" }
 local STUDY_NAME = {}
 for study_name, core_name in pairs(OPTION_NAMES) do STUDY_NAME[core_name] = study_name end
 
@@ -434,7 +435,7 @@ local function check_study(study)
   for key in pairs(opts) do
     if not OPTION_NAMES[key] then
       fail("options: unknown option '%s' (dx = ΔX, the finite-difference step; max_step = δ, LFOP's " ..
-           "largest step; eps_x, eps_g, xmu, xmumax, max_steps, max_evaluations, feasibility, noise, eps_f, curvature)", tostring(key))
+           "largest step; eps_x, eps_g, xmu, xmumax, max_steps, max_evaluations, feasibility, noise, eps_f, curvature, saddle)", tostring(key))
     end
   end
   local dx = opts.dx or 0.05

@@ -37,6 +37,7 @@ static vs_status check_options(const vs_optim_options *o, vs_error *err)
         {"eps_g", o->eps_g, 0, 0},         {"eps_f", o->eps_f, 0, 0},
         {"feasibility", o->feasibility, 0, 1},        {"noise", o->noise, -INFINITY, 1},
         {"max_steps", o->max_steps, 1, 0}, {"max_evaluations", (double)o->max_evaluations, 0, 0},
+        {"saddle", o->saddle, 0, 0},
     };
     for (size_t i = 0; i < sizeof rules / sizeof *rules; i++) {
         const double v = rules[i].value, lo = rules[i].min;

@@ -136,6 +136,11 @@ typedef struct vs_optim_options {
     int spherical;     /* Dynamic-Q: 1 = one curvature per function (Snyman &
                           Hay 2002); 0 (default) = f's curvature per
                           direction, a diagonal model (optim_dynq.c)          */
+    int saddle;        /* LFOPC: escapes from a saddle per phase (default 2; 0
+                          off): a phase that ends on the gradient or step test
+                          probes F at ±h along each axis and restarts from a
+                          probe that shows negative curvature (optim_lfopc.c,
+                          deviation 16)                                      */
     int end_point;     /* 1: the answer is the point the method ended at, not the
                           best feasible point (for inner solvers: Dynamic-Q's
                           subproblem, where LFOPC's trajectory passes within

@@ -473,6 +473,10 @@ static vs_status solve_subproblem(dynq *q, double *xt, double *t, double *fpred)
     so.eps_x = SUB_EPS_X;
     so.end_point = 1; /* the subproblem's limit point (optim.h) */
     so.keep_history = 0;
+    /* no saddle probes (optim_lfopc.c, deviation 16): choice 10 tries other
+     * starts on a non-convex model; with the probes the realistic demo study
+     * took 240 simulations instead of 192 (F 7.9676 instead of 7.9673) */
+    so.saddle = 0;
     vs_optim_result sr;
     vs_status st = sub_solve(q, &sp, &so, q->y0, &sr);
     if (st != VS_OK)

@@ -70,6 +70,7 @@ void vs_optim_options_default(vs_optim_options *o)
     o->feasibility = 1e-4; /* the answer's tolerance: see optim.h */
     o->eps_f = 1e-5;       /* Dynamic-Q's f tolerance (it used eps_g's value) */
     o->literal = 0;
+    o->saddle = 2;         /* LFOPC's escapes from a saddle per phase */
     o->keep_history = 1;
 }
 

@@ -145,6 +145,8 @@
 #define NOISE_MIN 4        /* ... needed before the test is made               */
 #define NOISE_STEPS 3      /* accepted steps in a row below the noise: stop     */
 #define NOISE_SCALE 2      /* residuals only of steps <= 2 ΔX long             */
+#define SADDLE_STEP 10     /* ... probes at ±max(10 εx, ΔX) along each axis    */
+#define SADDLE_NOISE 4     /* ... a probe must gain 4 × the noise of F          */
 
 typedef enum { STOP_NONE, STOP_GRADIENT, STOP_STEP, STOP_NOISE, STOP_STEPS, STOP_LIMIT, STOP_USER } stop_kind;
 
@@ -174,7 +176,8 @@ typedef struct lfopc {
     int step;       /* counts on through the phases, as in lfopc.out      */
     int phase_steps;
     int noise_on;   /* deviation 13 applies (finite differences, ΔX > 0)  */
-    double noise;   /* the last noise estimate of F (deviation 13)        */
+    double noise;   /* the phase's last noise estimate of F (deviation 13) */
+    int escapes;    /* deviation 16: saddle escapes in this phase         */
     double *sg, *sh; /* deviation 14: each constraint's scale (0: not yet) */
     vs_error *err;
     char limit_message[VS_ERROR_MSG_MAX];
@@ -225,10 +228,10 @@ static void reset_scales(lfopc *c)
         c->sg[j] = 0;
 }
 
-/* F at pt and, into a, −∇F (pt must have gradients). */
+/* F at pt and, into a, −∇F (pt must then have gradients); a NULL: F only. */
 static double penalty(const lfopc *c, const vs_optim_point *pt, double *a)
 {
-    const int n = c->n;
+    const int n = a ? c->n : 0;
     double F = c->with_f ? pt->f : 0;
     for (int i = 0; i < n; i++)
         a[i] = c->with_f ? -pt->df[i] : 0;
@@ -249,14 +252,16 @@ static double penalty(const lfopc *c, const vs_optim_point *pt, double *a)
     return F;
 }
 
-/* Evaluate pt at x with gradients; a limit or a callback failure ends the
- * phase (STOP_LIMIT) or the run (returned status). */
-static vs_status evaluate(lfopc *c, const double *x, vs_optim_point *pt, stop_kind *stop)
+/* Evaluate pt at x, with gradients when `gradient`; a limit or a callback
+ * failure ends the phase (STOP_LIMIT) or the run (returned status). */
+static vs_status evaluate_at(lfopc *c, const double *x, int gradient, vs_optim_point *pt,
+                             stop_kind *stop)
 {
     vs_error e2;
-    vs_status st = vs_optim_eval_point(&c->ev, x, 1, pt, &e2);
+    vs_status st = vs_optim_eval_point(&c->ev, x, gradient, pt, &e2);
     if (st == VS_OK) {
-        fix_scales(c, pt);
+        if (gradient)
+            fix_scales(c, pt);
         return VS_OK;
     }
     if (c->ev.limit_hit) {
@@ -267,6 +272,11 @@ static vs_status evaluate(lfopc *c, const double *x, vs_optim_point *pt, stop_ki
     if (c->err)
         *c->err = e2;
     return st;
+}
+
+static vs_status evaluate(lfopc *c, const double *x, vs_optim_point *pt, stop_kind *stop)
+{
+    return evaluate_at(c, x, 1, pt, stop);
 }
 
 /* Record a step in the history and tell the progress callback. */
@@ -427,9 +437,9 @@ static int noise_stop(lfopc *c, noise_meter *nm, const double *x, const double *
     if (sqrt(dd) <= NOISE_SCALE * c->p->fd_step)
         nm->r[nm->count++ % NOISE_WINDOW] = fabs(Fn - F + trap);
     double sigma = noise_level(c, nm);
-    c->noise = sigma;
     if (!(sigma > 0))
         return 0;
+    c->noise = sigma; /* the phase's latest estimate (deviation 16 reuses it) */
     nm->low = lin < sigma ? nm->low + 1 : 0;
     return nm->low >= NOISE_STEPS;
 }
@@ -651,6 +661,90 @@ static vs_status lfop(lfopc *c, lfop_work *w, vs_optim_point *pt, double delta, 
     }
 }
 
+/* Deviation 16: a phase that ends on the gradient or the step test has
+ * found a stationary point of F, not necessarily a minimum. From a start on
+ * a symmetry plane of the problem (HS33: x0 = (0, 0, 3) on x2 = 0, where
+ * every x2-derivative vanishes) the trajectory never leaves the plane and
+ * ends at a saddle of F. So F is probed at x ± h·e_i (h = max(SADDLE_STEP
+ * εx, ΔX), held in the box; values only, 2n evaluations at most): a probe
+ * whose F is lower by more than tol, and lower by more than tol than the
+ * first-order model F(x) + ∇Fᵀd predicts (negative curvature along e_i,
+ * not merely an unconverged point), is a way down. The best one, evaluated
+ * with its gradient, is the new start (*found). Each probe is a step of
+ * the history without a gradient (grad_norm NaN; not counted against
+ * max_steps), since an evaluated point may become the answer. tol is the larger of the
+ * restarts' relative gain and SADDLE_NOISE × the phase's measured noise of
+ * F (deviation 13); where F is noisy but its noise not yet measured, no
+ * probe is made. */
+static vs_status saddle_probe(lfopc *c, lfop_work *w, vs_optim_point *pt, stop_kind *stop,
+                              int *found)
+{
+    const int n = c->n;
+    const double *lo = c->ev.lo, *hi = c->ev.hi;
+    double *a = w->anew, *xp = w->xnew, *xbest = w->vprev;
+    *found = 0;
+    double sigma = c->o->noise > 0 ? c->o->noise : c->noise;
+    if (c->noise_on && !(sigma > 0))
+        return VS_OK;
+    double F0 = penalty(c, pt, a); /* −∇F without the walls' reactions */
+    double tol = fmax(RESTART_GAIN * fmax(1.0, fabs(F0)), c->noise_on ? SADDLE_NOISE * sigma : 0);
+    double h = fmax(SADDLE_STEP * c->o->eps_x, c->p->fd_step), Fbest = F0;
+    for (int i = 0; i < n; i++)
+        for (int side = -1; side <= 1; side += 2) {
+            memcpy(xp, pt->x, (size_t)n * sizeof *xp);
+            xp[i] = fmin(fmax(xp[i] + side * h, lo[i]), hi[i]);
+            double d = xp[i] - pt->x[i];
+            if (fabs(d) < 0.5 * h) /* a wall: no room on this side */
+                continue;
+            vs_status st = evaluate_at(c, xp, 0, &w->trial, stop);
+            if (st != VS_OK || *stop != STOP_NONE)
+                return st;
+            double Fp = penalty(c, &w->trial, NULL);
+            c->step++; /* in the history (it may be the answer), no gradient */
+            if ((st = report(c, &w->trial, Fp, NAN, 0, stop)) != VS_OK || *stop != STOP_NONE)
+                return st;
+            if (Fp < F0 - tol && Fp - F0 + a[i] * d < -tol && Fp < Fbest) {
+                Fbest = Fp;
+                memcpy(xbest, xp, (size_t)n * sizeof *xbest);
+                *found = 1;
+            }
+        }
+    if (!*found)
+        return VS_OK;
+    vs_status st = evaluate(c, xbest, &w->trial, stop);
+    if (st != VS_OK || *stop != STOP_NONE)
+        return st;
+    c->step++;
+    c->phase_steps++;
+    vs_optim_point_copy(pt, &w->trial, &c->ev);
+    double F = force(c, pt, a);
+    return report(c, pt, F, vs_vec_norm(a, n), 0, stop);
+}
+
+/* LFOP with restarts, then deviation 16's escapes from saddles (phases 0
+ * and 1, where F includes f; not when literal). */
+static vs_status lfop_escaping(lfopc *c, lfop_work *w, vs_optim_point *pt, double delta,
+                               double eps_x, stop_kind *stop, int *restarts)
+{
+    vs_status st = lfop(c, w, pt, delta, eps_x, stop, restarts);
+    while (st == VS_OK && !c->o->literal && c->with_f && c->escapes < c->o->saddle &&
+           (*stop == STOP_GRADIENT || *stop == STOP_STEP)) {
+        stop_kind pstop = STOP_NONE;
+        int found = 0, more = 0;
+        st = saddle_probe(c, w, pt, &pstop, &found);
+        if (st != VS_OK || pstop != STOP_NONE) {
+            *stop = pstop != STOP_NONE ? pstop : *stop;
+            break;
+        }
+        if (!found)
+            break;
+        c->escapes++;
+        st = lfop(c, w, pt, delta, eps_x, stop, &more);
+        *restarts += more;
+    }
+    return st;
+}
+
 /* Report a phase's start point ("START OF PHASE", its step and gradient). */
 static vs_status phase_start(lfopc *c, const vs_optim_point *pt, stop_kind *stop)
 {
@@ -684,7 +778,11 @@ static void phase_summary(lfopc *c, const vs_optim_point *pt, double delta, long
     ph->max_violation = vs_optim_point_violation(&c->ev, pt);
     for (int j = 0; j < c->mb; j++)
         ph->active += c->active[j];
-    snprintf(ph->stop, sizeof ph->stop, "%s", stop_text(stop));
+    if (c->escapes > 0)
+        snprintf(ph->stop, sizeof ph->stop, "%s (%d saddle escape%s)", stop_text(stop),
+                 c->escapes, c->escapes > 1 ? "s" : "");
+    else
+        snprintf(ph->stop, sizeof ph->stop, "%s", stop_text(stop));
     free(a);
 }
 
@@ -797,9 +895,11 @@ static vs_status run_phase(lfopc *c, lfop_work *w, vs_optim_point *pt, double de
     *stop = STOP_NONE;
     reset_scales(c);
     fix_scales(c, pt);
+    c->noise = 0;
+    c->escapes = 0;
     vs_status st = phase_start(c, pt, stop);
     if (st == VS_OK && *stop == STOP_NONE)
-        st = lfop(c, w, pt, delta, eps_x, stop, restarts);
+        st = lfop_escaping(c, w, pt, delta, eps_x, stop, restarts);
     return st;
 }
 

@@ -309,7 +309,7 @@ static const char *const known_keys[] = {"f", "x0", "lower", "upper", "inequalit
                                          "constraints", "check", NULL};
 static const char *const known_options[] = {
     "delta", "xmu", "xmumax", "eps_x", "eps_g", "max_steps", "max_evaluations", "fd_step",
-    "floor", "feasibility", "literal", "history", "noise", "eps_f", "curvature", NULL};
+    "floor", "feasibility", "literal", "history", "noise", "eps_f", "curvature", "saddle", NULL};
 
 /* Optional array field of numbers with exactly n entries (NULL if nil). */
 static double *bounds_field(lua_State *L, int t, const char *key, int n)
@@ -542,6 +542,7 @@ static int l_minimize(lua_State *L)
     o.feasibility = option(L, opts, "feasibility", o.feasibility);
     o.noise = option(L, opts, "noise", o.noise);
     o.eps_f = option(L, opts, "eps_f", o.eps_f);
+    o.saddle = (int)integer_option(L, opts, "saddle", o.saddle, 0, 1000);
     if (opts) { /* Dynamic-Q's model of f: "diagonal" (default) or "spherical" */
         int ct = lua_getfield(L, opts, "curvature");
         const char *cv = ct == LUA_TSTRING ? lua_tostring(L, -1) : NULL;

@@ -1,7 +1,11 @@
 /* test_hs_local_minima.c — the evidence behind the HS failures that
- * tests/c/test_optim.c accepts: the points where LFOPC or Dynamic-Q end on
- * HS2, HS16, HS20 and HS33 from the published start, checked without any
- * optimiser, on the problem functions of hs_problems.h alone:
+ * tests/c/test_optim.c accepts: the points where LFOPC or Dynamic-Q end (or
+ * ended) on HS2, HS16, HS20 and HS33 from the published start, checked
+ * without any optimiser, on the problem functions of hs_problems.h alone
+ * (HS16 and HS33 are no longer accepted failures; their points are kept as
+ * the record of why the methods stopped there: HS33's saddle is what
+ * optim_lfopc.c's deviation 16 now escapes, and what tests/c/
+ * test_optim_saddle.c models):
  *   - the point itself (HS2's by a golden-section search along its bound;
  *     the vertices in closed form) and its f against hs_problems.h's f_alt;
  *   - first order (KKT): ∇f + Σ λ_j ∇g_j = 0 over the active constraints
@@ -200,6 +204,8 @@ static void test_hs16_hs20(void)
     CHECK(ridge > f0 + 10);
 }
 
+/* HS33's (0, 0, 2): where LFOPC ended before deviation 16's probes, a KKT
+ * point that is not a minimum. */
 static void test_hs33(void)
 {
     const hs_problem *pb = problem(33);

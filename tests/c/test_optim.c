@@ -25,7 +25,7 @@
 
 typedef struct hs_user {
     const hs_problem *pb;
-    long evals, batches, below_floor, above_upper;
+    long evals, batches, batched, below_floor, above_upper;
     double floor;
     const double *upper;
 } hs_user;
@@ -51,6 +51,7 @@ static vs_status hs_batch(void *user, int count, const double *x, double *f, dou
 {
     hs_user *u = user;
     u->batches++;
+    u->batched += count;
     for (int i = 0; i < count; i++)
         hs_eval(user, x + (size_t)i * u->pb->n, f + i, g + (size_t)i * u->pb->m,
                 h + (size_t)i * u->pb->r, err);
@@ -124,7 +125,8 @@ static outcome run(const hs_problem *pb, const char *method, int analytic,
  * named point (f_alt, asserted), whose status test_hs_local_minima.c checks
  * without the optimisers. (HS18, HS34 and HS100 were here as "slow" until
  * the penalty scaled each constraint by its gradient: optim_lfopc.c,
- * deviation 14.) */
+ * deviation 14; HS33, whose start lies on a symmetry plane that led the
+ * trajectory to a saddle, until the saddle probes of deviation 16.) */
 static const struct {
     int id;
     const char *why;
@@ -135,9 +137,6 @@ static const struct {
     {20, "second local minimum f = 40.199 at the vertex (-0.5, sqrt(3)/2): x0 is moved onto the "
          "bound x1 = -0.5 (f = 58.5), where df/dx1 > 0 holds it, and every feasible point with "
          "x1 = 0 has f >= 76; nlopt.slsqp, ccsaq, mma and cobyla also end there"},
-    {33, "KKT point f = -4 at (0, 0, 2), not a minimum (f falls as x2^2/4 along the sphere), "
-         "but x0 = (0, 0, 3) lies on the plane x2 = 0 where every x2-derivative vanishes, and a "
-         "first-order trajectory never leaves it; nlopt.slsqp and mma also end there"},
     {0, NULL},
 };
 
@@ -156,9 +155,9 @@ static int core_problem(int id)
 }
 
 /* The HS problems LFOPC solves with forward differences and default
- * options (issue 19: at least 42 of 44 was the target; 41 are solved, the
- * other three are the points of known_hard). */
-#define LFOPC_FD_SOLVED 41
+ * options (issue 19's target: at least 42 of 44; the other two are the
+ * local minima of known_hard). */
+#define LFOPC_FD_SOLVED 42
 
 static void test_hs_lfopc(void)
 {
@@ -344,7 +343,10 @@ static void test_runs(void)
     setup(&p, &u, hs35p, 0);
     CHECK(vs_optim_minimize("lfopc", &p, hs35p->x0, &o, &res, &err) == VS_OK);
     CHECK(u.batches == res.gradients);
-    CHECK(res.evaluations == 4 * res.gradients);
+    CHECK(u.batched == 4 * res.gradients);
+    /* the single points: deviation 16's probes, 2n at most at the end of
+     * phases 0 and 1, times o.saddle + 1 when a probe finds a way down */
+    CHECK(res.evaluations - u.batched <= 2 * 3 * 2 * (o.saddle + 1));
     CHECK(res.n_phases == 3);
     CHECK(res.phases[0].phase == 0 && res.phases[2].phase == 2);
     CHECK(res.phases[1].active == 1); /* the linear constraint */
