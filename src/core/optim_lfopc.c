@@ -118,6 +118,27 @@
  * 15. A trial point stops a phase on the gradient test only when it is the
  *     best point of the phase: with 14 the first step of HS24 landed on the
  *     plateau x2 = 0, where f ∝ x2³ has no gradient, above the start.
+ * 16. Saddle escapes (saddle_probe; options.saddle escapes per phase,
+ *     default 2, 0 off): the gradient and step tests find a stationary
+ *     point of F, not a minimum. HS33's start (0, 0, 3) lies on the plane
+ *     x2 = 0 on which every x2-derivative vanishes, so the trajectory never
+ *     left it and ended at the KKT point (0, 0, 2), f = −4, where f falls
+ *     as x2²/4 along the sphere constraint. When phase 0 or 1 (F with f)
+ *     ends on one of those two tests, F is probed at x ± h·e_i, h =
+ *     max(10 εx, ΔX), in the box (≤ 2n evaluations, no gradients), and a
+ *     probe lower than F(x) by more than tol that is also lower than the
+ *     first-order model F(x) + ∇Fᵀd by more than tol (negative curvature,
+ *     not an unconverged point) restarts the phase from the lowest such
+ *     probe. tol: the restarts' relative gain 1e-10·max(1, |F|), or where F
+ *     is noisy (deviation 13's conditions) 4 × its noise measured in the
+ *     phase, and no probe at all while that is unmeasured, so noise is not
+ *     taken for a way down. Measured (forward differences): HS33 reaches
+ *     f* = −4.5858 (1 630 evaluations instead of 436), 42 of the 44 HS
+ *     problems instead of 41, 70 012 evaluations instead of 68 401 (the
+ *     other 43 problems +0.6 %, the probes alone; same results); the four
+ *     vehicle studies unchanged (their phases end on the noise test, or
+ *     before the noise is measured). Off in Dynamic-Q's subproblems
+ *     (optim_dynq.c).
  * Also: the velocity is scaled down so that no step exceeds δ even when Δt
  * was just magnified (the literal order limits before magnifying). */
 #include "optim_lfopc.h"
