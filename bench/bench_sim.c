@@ -6,6 +6,7 @@
  * programs on a shared machine than wall time). Prints figures; never fails
  * on time. */
 #include <stdio.h>
+#include <string.h>
 #include <time.h>
 
 #include "equilibrium.h"
@@ -75,11 +76,29 @@ static void batch_job(void *ctx, int i)
     vs_simulate(&b->v[i], b->road, &o, &b->runs[i], &err);
 }
 
-int main(void)
+/* `bench_sim bare`: only the bare step's CPU ns for 2, 3 and 4 axles, on one
+ * line (for alternating an old and a new binary in the same minutes). */
+static int bare_only(const vs_route *road)
+{
+    for (int n = 2; n <= 4; n++) {
+        vs_vehicle v = test_vehicle(n, 2.5e5, 1.5e4, 1.2e6, 0.8, 0.1);
+        v.cg_h = 1.1;
+        printf("%s%.1f", n > 2 ? " " : "", bare_step_ns(&v, road));
+    }
+    printf("  (bare CPU ns/step, 2 3 4 axles)\n");
+    return 0;
+}
+
+int main(int argc, char **argv)
 {
     vs_route *road = bench_road();
     if (!road)
         return 1;
+    if (argc > 1 && strcmp(argv[1], "bare") == 0) {
+        int rc = bare_only(road);
+        vs_route_free(road);
+        return rc;
+    }
     vs_error err;
     printf("%-7s %12s %14s %16s %18s\n", "axles", "ns/step", "ns/eval", "sim s / wall s",
            "bare CPU ns/step");
