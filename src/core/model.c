@@ -54,13 +54,14 @@ vs_status vs_model_init(vs_model *m, const vs_vehicle *v, const vs_route *route,
 /* The tyre contact of axle i (2.21-2.28; the sector model adds the direction
  * φ and the area factor A, docs/theory/sector-tyre.md) into st, and the wheel
  * force from it. */
-static inline __attribute__((always_inline)) void tyre_force(vs_model *m, int i, double wy, double wqd, vs_axle_state *st)
+static inline __attribute__((always_inline)) void tyre_force(vs_model *m, int i, double wy, double wqd,
+                                                            vs_axle_state *st, const int point)
 {
     const vs_tyre *ty = &m->veh.axle[i].tyre;
     vs_tyre_contact c;
-    if (m->tyre_map[i]) {
+    if (!point && m->tyre_map[i]) {
         vs_tyre_map_contact(m->tyre_map[i], &m->cursor[i], st->wheel_x, wy, st->wheel_vx, wqd, &c);
-    } else if (m->tyre != VS_TYRE_POINT) { /* exact, or the sector model on level road */
+    } else if (!point && m->tyre != VS_TYRE_POINT) { /* exact, or the sector model on level road */
         vs_tyre_sector(m->route, &m->cursor[i], ty->radius, VS_TYRE_SPOKES, st->wheel_x, wy,
                        st->wheel_vx, wqd, &c);
     } else { /* the point follower, inline: the hot case, as the lanes compute it */
@@ -108,9 +109,10 @@ static inline void small_sincos(double x, double *s, double *c)
  * only q̈ is read, so the compiler drops the stores of the per-axle channels
  * there; vs_model_eval keeps them all. The arithmetic is model_kernel.h's,
  * shared with the lock-step lanes (model_lanes.c). */
-static inline __attribute__((always_inline)) int model_eval(vs_model *m, double t,
-                                                            const double *q, const double *qd,
-                                                            vs_eval *out)
+static inline __attribute__((always_inline)) int model_eval_n(vs_model *m, double t,
+                                                              const double *q, const double *qd,
+                                                              vs_eval *out, const int n_axles,
+                                                              const int point)
 {
     const vs_vehicle *v = &m->veh;
     const double theta = q[1], thetad = qd[1];
@@ -121,7 +123,7 @@ static inline __attribute__((always_inline)) int model_eval(vs_model *m, double 
     double body_force = 0.0, body_moment = 0.0;
     int bad_axle = 0;
 
-    for (int i = 0; i < m->n_axles; i++) {
+    for (int i = 0; i < n_axles; i++) {
         const vs_axle *a = &v->axle[i];
         vs_axle_state *s = &out->axle[i];
         const double px = m->pivot_x[i], py = m->pivot_y[i];
@@ -140,7 +142,7 @@ static inline __attribute__((always_inline)) int model_eval(vs_model *m, double 
         s->wheel_x = k.wheel_x;
         s->wheel_vx = k.wheel_vx;
 
-        tyre_force(m, i, k.wy, qd[2 + i], s);
+        tyre_force(m, i, k.wy, qd[2 + i], s, point);
 
         /* suspension forces (2.31-2.37) */
         const vs_element *sp = &a->spring, *dm = &a->damper, *bs = &a->bumpstop;
@@ -160,7 +162,7 @@ static inline __attribute__((always_inline)) int model_eval(vs_model *m, double 
     vs_kernel_body(body_force, body_moment, m->inv_mass, m->inv_inertia, &qdd1, &qdd2);
     out->qdd[0] = qdd1;
     out->qdd[1] = qdd2;
-    for (int i = 0; i < m->n_axles; i++) {
+    for (int i = 0; i < n_axles; i++) {
         const vs_axle_state *s = &out->axle[i];
         out->qdd[2 + i] = vs_kernel_wheel_acc(s->suspension_force, s->wheel_force, s->sin_phi,
                                               s->cos_phi, s->sin_rel, s->cos_rel, s->cos_beta,
@@ -173,7 +175,7 @@ static inline __attribute__((always_inline)) int model_eval(vs_model *m, double 
 
 int vs_model_eval(vs_model *m, double t, const double *q, const double *qd, vs_eval *out)
 {
-    return model_eval(m, t, q, qd, out);
+    return model_eval_n(m, t, q, qd, out, m->n_axles, 0);
 }
 
 void vs_model_body_point(const double *q, const double *qd, const double *qdd, double xb,
@@ -191,18 +193,67 @@ void vs_model_point_body(const vs_model *m, int k, double *xb, double *yb)
     *yb = m->veh.point[k].h - m->veh.cg_h;
 }
 
-/* The derivative of the state (q, q̇): (q̇, q̈). */
-static int state_derivative(vs_model *m, double t, const double *y, double *dy)
+/* The derivative of the state (q, q̇): (q̇, q̈), for n_axles axles and the
+ * point follower (point = 1) or any tyre model (0). */
+static inline __attribute__((always_inline)) int state_derivative_n(vs_model *m, double t,
+                                                                    const double *y, double *dy,
+                                                                    const int n_axles,
+                                                                    const int point)
 {
-    const int n = m->n_dof;
+    const int n = 2 + n_axles;
     vs_eval e;
-    int bad = model_eval(m, t, y, y + n, &e);
+    int bad = model_eval_n(m, t, y, y + n, &e, n_axles, point);
     for (int j = 0; j < n; j++) {
         dy[j] = y[n + j];
         dy[n + j] = e.qdd[j];
     }
     return bad;
 }
+
+/* One RK4 step, for n_axles axles (a constant in the specialised copies
+ * below: the stage loops unrolled, the evaluation's per-axle values kept out
+ * of memory) and the point follower or not. */
+static inline __attribute__((always_inline)) int rk4_step_n(vs_model *m, double t, double dt,
+                                                            double *y, const vs_eval *first,
+                                                            const int n_axles, const int point)
+{
+    const int n = 2 + n_axles, n2 = 2 * n;
+    double k1[2 * VS_MAX_DOF], k2[2 * VS_MAX_DOF], k3[2 * VS_MAX_DOF], k4[2 * VS_MAX_DOF];
+    double mid[2 * VS_MAX_DOF];
+    int bad;
+    if (first) { /* the caller's evaluation at (t, y): the same k1, not computed twice */
+        for (int j = 0; j < n; j++) {
+            k1[j] = y[n + j];
+            k1[n + j] = first->qdd[j];
+        }
+    } else if ((bad = state_derivative_n(m, t, y, k1, n_axles, point)) != 0) {
+        return bad;
+    }
+    for (int j = 0; j < n2; j++) mid[j] = y[j] + 0.5 * dt * k1[j];
+    if ((bad = state_derivative_n(m, t + 0.5 * dt, mid, k2, n_axles, point)) != 0)
+        return bad;
+    for (int j = 0; j < n2; j++) mid[j] = y[j] + 0.5 * dt * k2[j];
+    if ((bad = state_derivative_n(m, t + 0.5 * dt, mid, k3, n_axles, point)) != 0)
+        return bad;
+    for (int j = 0; j < n2; j++) mid[j] = y[j] + dt * k3[j];
+    if ((bad = state_derivative_n(m, t + dt, mid, k4, n_axles, point)) != 0)
+        return bad;
+    for (int j = 0; j < n2; j++)
+        y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+    return 0;
+}
+
+/* The point follower's step for 1-4 axles (VS_MAX_AXLES), each its own copy. */
+#define VS_POINT_STEP(N)                                                                     \
+    static int rk4_point_##N(vs_model *m, double t, double dt, double *y, const vs_eval *f)  \
+    {                                                                                        \
+        return rk4_step_n(m, t, dt, y, f, N, 1);                                             \
+    }
+VS_POINT_STEP(1)
+VS_POINT_STEP(2)
+VS_POINT_STEP(3)
+VS_POINT_STEP(4)
+_Static_assert(VS_MAX_AXLES == 4, "a point-follower step copy for each axle count");
 
 int vs_model_rk4_step(vs_model *m, double t, double dt, double *y)
 {
@@ -211,28 +262,13 @@ int vs_model_rk4_step(vs_model *m, double t, double dt, double *y)
 
 int vs_model_rk4_step_from(vs_model *m, double t, double dt, double *y, const vs_eval *first)
 {
-    const int n2 = 2 * m->n_dof;
-    double k1[2 * VS_MAX_DOF], k2[2 * VS_MAX_DOF], k3[2 * VS_MAX_DOF], k4[2 * VS_MAX_DOF];
-    double mid[2 * VS_MAX_DOF] = {0}; /* set below; zeroed so GCC sees it set */
-    int bad;
-    if (first) { /* the caller's evaluation at (t, y): the same k1, not computed twice */
-        for (int j = 0; j < m->n_dof; j++) {
-            k1[j] = y[m->n_dof + j];
-            k1[m->n_dof + j] = first->qdd[j];
+    if (m->tyre == VS_TYRE_POINT) {
+        switch (m->n_axles) {
+        case 1: return rk4_point_1(m, t, dt, y, first);
+        case 2: return rk4_point_2(m, t, dt, y, first);
+        case 3: return rk4_point_3(m, t, dt, y, first);
+        case 4: return rk4_point_4(m, t, dt, y, first);
         }
-    } else if ((bad = state_derivative(m, t, y, k1)) != 0) {
-        return bad;
     }
-    for (int j = 0; j < n2; j++) mid[j] = y[j] + 0.5 * dt * k1[j];
-    if ((bad = state_derivative(m, t + 0.5 * dt, mid, k2)) != 0)
-        return bad;
-    for (int j = 0; j < n2; j++) mid[j] = y[j] + 0.5 * dt * k2[j];
-    if ((bad = state_derivative(m, t + 0.5 * dt, mid, k3)) != 0)
-        return bad;
-    for (int j = 0; j < n2; j++) mid[j] = y[j] + dt * k3[j];
-    if ((bad = state_derivative(m, t + dt, mid, k4)) != 0)
-        return bad;
-    for (int j = 0; j < n2; j++)
-        y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
-    return 0;
+    return rk4_step_n(m, t, dt, y, first, m->n_axles, 0);
 }
