@@ -59,9 +59,11 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/linear.c PROPERTIES
 # and the scalar run do the same roundings (bit-identical results, issue 18);
 # sqrt without errno and no FP traps assumed (neither changes a value) so that
 # the lanes' selects and sqrt vectorise; their loops at -O3, `omp simd` pragmas
-# only (-fopenmp-simd: no OpenMP run time).
+# only (-fopenmp-simd: no OpenMP run time). model.c at -O3 too: the scalar
+# step 3-6 % faster for 3 and 4 axles (bench_sim bare, alternated; -O3 changes
+# no rounding, and -march=x86-64-v3 there was slower, 1.0-1.3x).
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/model.c PROPERTIES
-  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno")
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;$<$<NOT:$<CONFIG:Debug>>:-O3>")
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/model_lanes.c PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopenmp-simd;$<$<NOT:$<CONFIG:Debug>>:-O3>")
 
