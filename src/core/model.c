@@ -111,7 +111,8 @@ static inline void small_sincos(double x, double *s, double *c)
  * shared with the lock-step lanes (model_lanes.c). */
 static inline __attribute__((always_inline)) int model_eval_n(vs_model *m, double t,
                                                               const double *q, const double *qd,
-                                                              vs_eval *out, const int n_axles,
+                                                              vs_eval *out, double *qdd,
+                                                              const int n_axles,
                                                               const int point)
 {
     const vs_vehicle *v = &m->veh;
@@ -160,11 +161,11 @@ static inline __attribute__((always_inline)) int model_eval_n(vs_model *m, doubl
 
     double qdd1, qdd2;
     vs_kernel_body(body_force, body_moment, m->inv_mass, m->inv_inertia, &qdd1, &qdd2);
-    out->qdd[0] = qdd1;
-    out->qdd[1] = qdd2;
+    qdd[0] = qdd1;
+    qdd[1] = qdd2;
     for (int i = 0; i < n_axles; i++) {
         const vs_axle_state *s = &out->axle[i];
-        out->qdd[2 + i] = vs_kernel_wheel_acc(s->suspension_force, s->wheel_force, s->sin_phi,
+        qdd[2 + i] = vs_kernel_wheel_acc(s->suspension_force, s->wheel_force, s->sin_phi,
                                               s->cos_phi, s->sin_rel, s->cos_rel, s->cos_beta,
                                               m->unsprung_weight[i], m->inv_unsprung[i],
                                               m->pivot_x[i], m->pivot_y[i], st_, ct, qdd1, qdd2,
@@ -175,7 +176,7 @@ static inline __attribute__((always_inline)) int model_eval_n(vs_model *m, doubl
 
 int vs_model_eval(vs_model *m, double t, const double *q, const double *qd, vs_eval *out)
 {
-    return model_eval_n(m, t, q, qd, out, m->n_axles, 0);
+    return model_eval_n(m, t, q, qd, out, out->qdd, m->n_axles, 0);
 }
 
 void vs_model_body_point(const double *q, const double *qd, const double *qdd, double xb,
@@ -193,53 +194,49 @@ void vs_model_point_body(const vs_model *m, int k, double *xb, double *yb)
     *yb = m->veh.point[k].h - m->veh.cg_h;
 }
 
-/* The derivative of the state (q, q̇): (q̇, q̈), for n_axles axles and the
- * point follower (point = 1) or any tyre model (0). */
-static inline __attribute__((always_inline)) int state_derivative_n(vs_model *m, double t,
-                                                                    const double *y, double *dy,
-                                                                    const int n_axles,
-                                                                    const int point)
-{
-    const int n = 2 + n_axles;
-    vs_eval e;
-    int bad = model_eval_n(m, t, y, y + n, &e, n_axles, point);
-    for (int j = 0; j < n; j++) {
-        dy[j] = y[n + j];
-        dy[n + j] = e.qdd[j];
-    }
-    return bad;
-}
-
 /* One RK4 step, for n_axles axles (a constant in the specialised copies
- * below: the stage loops unrolled, the evaluation's per-axle values kept out
- * of memory) and the point follower or not. */
+ * below: the stage loops unrolled) and the point follower or not. A stage's
+ * derivative is (q̇, q̈) at its state: its q̇ half is read in place from that
+ * state (s1..s3 below, y itself for the first), never copied; its q̈ half is
+ * written by the evaluation straight into a1..a4. */
 static inline __attribute__((always_inline)) int rk4_step_n(vs_model *m, double t, double dt,
                                                             double *y, const vs_eval *first,
                                                             const int n_axles, const int point)
 {
-    const int n = 2 + n_axles, n2 = 2 * n;
-    double k1[2 * VS_MAX_DOF], k2[2 * VS_MAX_DOF], k3[2 * VS_MAX_DOF], k4[2 * VS_MAX_DOF];
-    double mid[2 * VS_MAX_DOF];
+    const int n = 2 + n_axles;
+    double a1[VS_MAX_DOF], a2[VS_MAX_DOF], a3[VS_MAX_DOF], a4[VS_MAX_DOF]; /* q̈ per stage */
+    double s1[2 * VS_MAX_DOF], s2[2 * VS_MAX_DOF], s3[2 * VS_MAX_DOF];   /* stage states */
+    const double *v0 = y + n, *v1 = s1 + n, *v2 = s2 + n, *v3 = s3 + n;  /* their q̇ */
+    vs_eval e; /* the per-axle values, not read here */
     int bad;
     if (first) { /* the caller's evaluation at (t, y): the same k1, not computed twice */
-        for (int j = 0; j < n; j++) {
-            k1[j] = y[n + j];
-            k1[n + j] = first->qdd[j];
-        }
-    } else if ((bad = state_derivative_n(m, t, y, k1, n_axles, point)) != 0) {
+        for (int j = 0; j < n; j++)
+            a1[j] = first->qdd[j];
+    } else if ((bad = model_eval_n(m, t, y, v0, &e, a1, n_axles, point)) != 0) {
         return bad;
     }
-    for (int j = 0; j < n2; j++) mid[j] = y[j] + 0.5 * dt * k1[j];
-    if ((bad = state_derivative_n(m, t + 0.5 * dt, mid, k2, n_axles, point)) != 0)
+    for (int j = 0; j < n; j++) {
+        s1[j] = y[j] + 0.5 * dt * v0[j];
+        s1[n + j] = y[n + j] + 0.5 * dt * a1[j];
+    }
+    if ((bad = model_eval_n(m, t + 0.5 * dt, s1, v1, &e, a2, n_axles, point)) != 0)
         return bad;
-    for (int j = 0; j < n2; j++) mid[j] = y[j] + 0.5 * dt * k2[j];
-    if ((bad = state_derivative_n(m, t + 0.5 * dt, mid, k3, n_axles, point)) != 0)
+    for (int j = 0; j < n; j++) {
+        s2[j] = y[j] + 0.5 * dt * v1[j];
+        s2[n + j] = y[n + j] + 0.5 * dt * a2[j];
+    }
+    if ((bad = model_eval_n(m, t + 0.5 * dt, s2, v2, &e, a3, n_axles, point)) != 0)
         return bad;
-    for (int j = 0; j < n2; j++) mid[j] = y[j] + dt * k3[j];
-    if ((bad = state_derivative_n(m, t + dt, mid, k4, n_axles, point)) != 0)
+    for (int j = 0; j < n; j++) {
+        s3[j] = y[j] + dt * v2[j];
+        s3[n + j] = y[n + j] + dt * a3[j];
+    }
+    if ((bad = model_eval_n(m, t + dt, s3, v3, &e, a4, n_axles, point)) != 0)
         return bad;
-    for (int j = 0; j < n2; j++)
-        y[j] += dt / 6.0 * (k1[j] + 2.0 * k2[j] + 2.0 * k3[j] + k4[j]);
+    for (int j = 0; j < n; j++) /* q first: v0 is y's q̇, still the step's start */
+        y[j] += dt / 6.0 * (v0[j] + 2.0 * v1[j] + 2.0 * v2[j] + v3[j]);
+    for (int j = 0; j < n; j++)
+        y[n + j] += dt / 6.0 * (a1[j] + 2.0 * a2[j] + 2.0 * a3[j] + a4[j]);
     return 0;
 }
 
