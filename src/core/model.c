@@ -51,47 +51,63 @@ vs_status vs_model_init(vs_model *m, const vs_vehicle *v, const vs_route *route,
     return VS_OK;
 }
 
-/* The tyre contact of axle i (2.21-2.28; the sector model adds the direction
- * φ and the area factor A, docs/theory/sector-tyre.md) into st, and the wheel
- * force from it. */
-static inline __attribute__((always_inline)) void tyre_force(vs_model *m, int i, double wy, double wqd,
-                                                            vs_axle_state *st, const int point)
+/* The point follower's contact of axle i from the wheel's position alone
+ * (2.21-2.22): road height and slope under the wheel, deflection; and the
+ * tyre's stiffness force at it, returned. */
+static inline __attribute__((always_inline)) double point_contact(vs_model *m, int i, double wy,
+                                                                  vs_axle_state *st)
 {
     const vs_tyre *ty = &m->veh.axle[i].tyre;
-    vs_tyre_contact c;
-    if (!point && m->tyre_map[i]) {
-        vs_tyre_map_contact(m->tyre_map[i], &m->cursor[i], st->wheel_x, wy, st->wheel_vx, wqd, &c);
-    } else if (!point && m->tyre != VS_TYRE_POINT) { /* exact, or the sector model on level road */
-        vs_tyre_sector(m->route, &m->cursor[i], ty->radius, VS_TYRE_SPOKES, st->wheel_x, wy,
-                       st->wheel_vx, wqd, &c);
-    } else { /* the point follower, inline: the hot case, as the lanes compute it */
-        vs_route_piece p = {0};
-        c.off_profile = m->route ? vs_route_piece_at(m->route, &m->cursor[i], st->wheel_x, &p) : 0;
-        vs_kernel_road(p.c[0], p.c[1], p.c[2], p.c[3], p.t, &c.road_height, &c.road_slope);
-        double defl = vs_kernel_point_deflection(wy, ty->radius, c.road_height);
-        c.airborne = defl > 0;
-        c.deflection = c.airborne ? 0.0 : defl;
-        c.depth = c.airborne ? 0.0 : -defl;
-        c.rate = c.airborne ? 0.0 : vs_kernel_point_rate(wqd, c.road_slope, st->wheel_vx);
-        c.phi = 0;
-        c.sin_phi = 0;
-        c.cos_phi = 1;
-        c.area = 1;
+    vs_route_piece p = {0};
+    st->off_profile = m->route ? vs_route_piece_at(m->route, &m->cursor[i], st->wheel_x, &p) : 0;
+    vs_kernel_road(p.c[0], p.c[1], p.c[2], p.c[3], p.t, &st->road_height, &st->road_slope);
+    double defl = vs_kernel_point_deflection(wy, ty->radius, st->road_height);
+    st->airborne = defl > 0;
+    st->tyre_deflection = st->airborne ? 0.0 : defl;
+    st->tyre_depth = st->airborne ? 0.0 : -defl;
+    st->phi = 0;
+    st->sin_phi = 0;
+    st->cos_phi = 1;
+    st->area = 1;
+    return vs_charac_eval(&ty->stiffness, st->tyre_deflection);
+}
+
+/* The wheel force of axle i (2.21-2.28) into st: for the point follower
+ * (point) from point_contact's contact and stiffness force stiff, with the
+ * deflection rate; for the other tyre models the whole contact here (the
+ * sector model adds the direction φ and the area factor A,
+ * docs/theory/sector-tyre.md). */
+static inline __attribute__((always_inline)) void tyre_force(vs_model *m, int i, double wy, double wqd,
+                                                            double stiff, vs_axle_state *st,
+                                                            const int point)
+{
+    const vs_tyre *ty = &m->veh.axle[i].tyre;
+    if (point) { /* inline: the hot case, as the lanes compute it */
+        st->tyre_rate = st->airborne ? 0.0 : vs_kernel_point_rate(wqd, st->road_slope, st->wheel_vx);
+    } else {
+        vs_tyre_contact c;
+        if (m->tyre_map[i])
+            vs_tyre_map_contact(m->tyre_map[i], &m->cursor[i], st->wheel_x, wy, st->wheel_vx, wqd,
+                                &c);
+        else /* exact, or the sector model on level road, or the point follower */
+            vs_tyre_sector(m->route, &m->cursor[i], ty->radius, VS_TYRE_SPOKES, st->wheel_x, wy,
+                           st->wheel_vx, wqd, &c);
+        st->off_profile = c.off_profile;
+        st->road_height = c.road_height;
+        st->road_slope = c.road_slope;
+        st->phi = c.phi;
+        st->sin_phi = c.sin_phi;
+        st->cos_phi = c.cos_phi;
+        st->area = c.area;
+        st->tyre_depth = c.depth;
+        st->airborne = c.airborne;
+        st->tyre_deflection = c.deflection;
+        st->tyre_rate = c.rate;
+        stiff = vs_charac_eval(&ty->stiffness, c.deflection);
     }
-    st->off_profile = c.off_profile;
-    st->road_height = c.road_height;
-    st->road_slope = c.road_slope;
-    st->phi = c.phi;
-    st->sin_phi = c.sin_phi;
-    st->cos_phi = c.cos_phi;
-    st->area = c.area;
-    st->tyre_depth = c.depth;
-    st->airborne = c.airborne;
-    st->tyre_deflection = c.deflection;
-    st->tyre_rate = c.rate;
-    st->wheel_force = vs_kernel_wheel_force(c.airborne ? 1.0 : 0.0, vs_charac_eval(&ty->stiffness, c.deflection),
-                                            vs_charac_eval(&ty->damping, c.rate),
-                                            m->tyre_count[i], c.area);
+    st->wheel_force = vs_kernel_wheel_force(st->airborne ? 1.0 : 0.0, stiff,
+                                            vs_charac_eval(&ty->damping, st->tyre_rate),
+                                            m->tyre_count[i], st->area);
 }
 
 /* sin and cos of the pitch angle: the series up to 0.25 rad, libm beyond. */
@@ -105,56 +121,79 @@ static inline void small_sincos(double x, double *s, double *c)
     }
 }
 
-/* The evaluation, inlined into both callers: in the RK4 stages (state_derivative)
- * only q̈ is read, so the compiler drops the stores of the per-axle channels
- * there; vs_model_eval keeps them all. The arithmetic is model_kernel.h's,
- * shared with the lock-step lanes (model_lanes.c). */
-static inline __attribute__((always_inline)) int model_eval_n(vs_model *m, double t,
-                                                              const double *q, const double *qd,
-                                                              vs_eval *out, double *qdd,
-                                                              const int n_axles,
-                                                              const int point)
+/* The evaluation in two phases, inlined into both callers (vs_model_eval
+ * and the RK4 step): model_pos takes what depends on the positions q alone
+ * (the pitch's sin and cos, the arms' geometry, the road under the wheels,
+ * the point follower's stiffness force, springs and bump stops), model_vel
+ * the rest, from the rates q̇, down to q̈. In an RK4 step a stage's positions
+ * are known before the previous stage's q̈ (they need only its rates), so
+ * the step computes them beside it (rk4_step_n). The arithmetic is
+ * model_kernel.h's, shared with the lock-step lanes (model_lanes.c). point:
+ * the tyre is the point follower (a constant in the step's copies). */
+typedef struct model_phase {
+    double st, ct;                       /* sin θ, cos θ              */
+    vs_kernel_arm arm[VS_MAX_AXLES];
+    double stiff[VS_MAX_AXLES];          /* point follower: F^ws(δ^w) */
+    int bad_axle;
+} model_phase;
+
+static inline __attribute__((always_inline)) void model_pos(vs_model *m, double t, const double *q,
+                                                            vs_eval *out, model_phase *ph,
+                                                            const int n_axles, const int point)
 {
     const vs_vehicle *v = &m->veh;
-    const double theta = q[1], thetad = qd[1];
-    double ct, st_;
-    small_sincos(theta, &st_, &ct);
+    small_sincos(q[1], &ph->st, &ph->ct);
+    const double st_ = ph->st, ct = ph->ct;
     const double cy = v->cg_h + q[0];          /* (2.7) */
     const double cx = m->speed * t - v->cg_x;  /* (2.8) */
-    double body_force = 0.0, body_moment = 0.0;
-    int bad_axle = 0;
-
+    ph->bad_axle = 0;
     for (int i = 0; i < n_axles; i++) {
         const vs_axle *a = &v->axle[i];
         vs_axle_state *s = &out->axle[i];
-        const double px = m->pivot_x[i], py = m->pivot_y[i];
-        vs_kernel_arm k;
-        if (!vs_kernel_arm_eval(q[2 + i], qd[2 + i], qd[0], thetad, cy, cx, st_, ct, m->speed,
-                                a->tyre.radius, a->tyre.initial, m->inv_arm_length[i],
-                                m->arm_length[i], px, py, m->arm_sign[i], a->arm_e, &k) &&
-            !bad_axle)
-            bad_axle = i + 1; /* keep going; the caller stops the run */
-        s->sin_beta = k.sb;
-        s->cos_beta = k.cb;
-        s->sin_rel = k.s_rel;
-        s->cos_rel = k.c_rel;
-        s->deflection = k.deflection;
-        s->rate = k.rate;
-        s->wheel_x = k.wheel_x;
-        s->wheel_vx = k.wheel_vx;
-
-        tyre_force(m, i, k.wy, qd[2 + i], s, point);
-
+        vs_kernel_arm *k = &ph->arm[i];
+        if (!vs_kernel_arm_pos(q[2 + i], cy, cx, st_, ct, a->tyre.radius, a->tyre.initial,
+                               m->inv_arm_length[i], m->arm_length[i], m->pivot_x[i],
+                               m->pivot_y[i], m->arm_sign[i], a->arm_e, k) &&
+            !ph->bad_axle)
+            ph->bad_axle = i + 1; /* keep going; the caller stops the run */
+        s->sin_beta = k->sb;
+        s->cos_beta = k->cb;
+        s->sin_rel = k->s_rel;
+        s->cos_rel = k->c_rel;
+        s->deflection = k->deflection;
+        s->wheel_x = k->wheel_x;
+        ph->stiff[i] = point ? point_contact(m, i, k->wy, s) : 0.0;
         /* suspension forces (2.31-2.37) */
-        const vs_element *sp = &a->spring, *dm = &a->damper, *bs = &a->bumpstop;
+        const vs_element *sp = &a->spring, *bs = &a->bumpstop;
         s->spring_force = vs_kernel_element(vs_charac_eval(&sp->ch, sp->ratio * s->deflection + sp->initial),
                                             m->spring_count[i], sp->ratio);
         s->bumpstop_force = vs_kernel_element(vs_charac_eval(&bs->ch, bs->ratio * s->deflection + bs->initial),
                                               m->bumpstop_count[i], bs->ratio);
+    }
+}
+
+static inline __attribute__((always_inline)) int model_vel(vs_model *m, const double *qd,
+                                                           vs_eval *out, model_phase *ph,
+                                                           double *qdd, const int n_axles,
+                                                           const int point)
+{
+    const vs_vehicle *v = &m->veh;
+    const double thetad = qd[1], st_ = ph->st, ct = ph->ct;
+    double body_force = 0.0, body_moment = 0.0;
+    for (int i = 0; i < n_axles; i++) {
+        const vs_axle *a = &v->axle[i];
+        vs_axle_state *s = &out->axle[i];
+        vs_kernel_arm *k = &ph->arm[i];
+        const double px = m->pivot_x[i], py = m->pivot_y[i];
+        vs_kernel_arm_rate(qd[2 + i], qd[0], thetad, m->speed, k);
+        s->rate = k->rate;
+        s->wheel_vx = k->wheel_vx;
+        tyre_force(m, i, k->wy, qd[2 + i], ph->stiff[i], s, point);
+        const vs_element *dm = &a->damper;
         s->damper_force = vs_kernel_element(vs_charac_eval(&dm->ch, dm->ratio * s->rate),
                                             m->damper_count[i], dm->ratio);
         s->suspension_force = s->spring_force + s->damper_force + s->bumpstop_force;
-        vs_kernel_loads(s->suspension_force, s->wheel_force, s->sin_phi, s->cos_phi, &k,
+        vs_kernel_loads(s->suspension_force, s->wheel_force, s->sin_phi, s->cos_phi, k,
                         m->unsprung_weight[i], ct, px, py, &s->arm_force, &body_force,
                         &body_moment);
     }
@@ -166,17 +205,28 @@ static inline __attribute__((always_inline)) int model_eval_n(vs_model *m, doubl
     for (int i = 0; i < n_axles; i++) {
         const vs_axle_state *s = &out->axle[i];
         qdd[2 + i] = vs_kernel_wheel_acc(s->suspension_force, s->wheel_force, s->sin_phi,
-                                              s->cos_phi, s->sin_rel, s->cos_rel, s->cos_beta,
-                                              m->unsprung_weight[i], m->inv_unsprung[i],
-                                              m->pivot_x[i], m->pivot_y[i], st_, ct, qdd1, qdd2,
-                                              m->wheel_equation == VS_WHEEL_THESIS);
+                                         s->cos_phi, s->sin_rel, s->cos_rel, s->cos_beta,
+                                         m->unsprung_weight[i], m->inv_unsprung[i],
+                                         m->pivot_x[i], m->pivot_y[i], st_, ct, qdd1, qdd2,
+                                         m->wheel_equation == VS_WHEEL_THESIS);
     }
-    return bad_axle;
+    return ph->bad_axle;
+}
+
+static inline __attribute__((always_inline)) int model_eval_n(vs_model *m, double t,
+                                                              const double *q, const double *qd,
+                                                              vs_eval *out, double *qdd,
+                                                              const int n_axles,
+                                                              const int point)
+{
+    model_phase ph;
+    model_pos(m, t, q, out, &ph, n_axles, point);
+    return model_vel(m, qd, out, &ph, qdd, n_axles, point);
 }
 
 int vs_model_eval(vs_model *m, double t, const double *q, const double *qd, vs_eval *out)
 {
-    return model_eval_n(m, t, q, qd, out, out->qdd, m->n_axles, 0);
+    return model_eval_n(m, t, q, qd, out, out->qdd, m->n_axles, m->tyre == VS_TYRE_POINT);
 }
 
 void vs_model_body_point(const double *q, const double *qd, const double *qdd, double xb,

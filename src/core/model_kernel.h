@@ -45,8 +45,10 @@ VS_KERNEL void vs_kernel_sincos_poly(double x, double *s, double *c)
 typedef struct vs_kernel_arm {
     double wy;             /* world height of the wheel centre           */
     double s_rel, c_rel;   /* sin, cos of β − θ                          */
+    double inv_c;          /* 1/cos(β − θ)                               */
     double sb, cb;         /* sin, cos of the arm angle β                 */
     double xb, yb;         /* wheel centre in the body frame              */
+    double lever, swing;   /* xb·cosθ + yb·sinθ, −xb·sinθ + yb·cosθ       */
     double deflection, rate; /* δ_i (2.16) and δ̇_i                       */
     double tbetad;         /* t_i·β̇_i                                     */
     double wheel_x, wheel_vx;
@@ -56,13 +58,15 @@ typedef struct vs_kernel_arm {
  * together): sin(β − θ) = rhs; trailing arms (arm_sign = −1, d > 0) take the
  * branch β − θ = π − asin(rhs), so cos(β − θ) < 0; leading arms (+1) the
  * other. Everything follows from sin and cos of θ and of β − θ: no
- * trigonometric call per axle. Returns 0 when |rhs| > 1 (the wheel is out of
- * the arm's reach; rhs is clamped so that the evaluation goes on and the
- * caller stops the run), else 1. */
-VS_KERNEL int vs_kernel_arm_eval(double qi, double qdi, double qd0, double thetad, double cy,
-                                 double cx, double st, double ct, double speed, double radius,
-                                 double initial, double inv_t, double t_arm, double px,
-                                 double py, double arm_sign, double arm_e, vs_kernel_arm *o)
+ * trigonometric call per axle. The positions only (the rates follow in
+ * vs_kernel_arm_rate: the positions of an RK4 stage can be computed before
+ * the previous stage's accelerations are known). Returns 0 when |rhs| > 1
+ * (the wheel is out of the arm's reach; rhs is clamped so that the
+ * evaluation goes on and the caller stops the run), else 1. */
+VS_KERNEL int vs_kernel_arm_pos(double qi, double cy, double cx, double st, double ct,
+                                double radius, double initial, double inv_t, double t_arm,
+                                double px, double py, double arm_sign, double arm_e,
+                                vs_kernel_arm *o)
 {
     double wy = qi + radius + initial;
     double rhs = (wy - cy + px * st - py * ct) * inv_t;
@@ -75,21 +79,41 @@ VS_KERNEL int vs_kernel_arm_eval(double qi, double qdi, double qd0, double theta
     double inv_c = 1.0 / c_rel;
     double sb = st * c_rel + ct * s_rel, cb = ct * c_rel - st * s_rel; /* β = θ + rel */
     double xb = px + t_arm * cb, yb = py + t_arm * sb; /* wheel centre, body frame */
-    /* exact rates: differentiate the circle constraint and the world height */
-    double lever = xb * ct + yb * st;
-    double tbetad = (qdi - qd0 + thetad * lever) * inv_c;
     o->wy = wy;
     o->s_rel = s_rel;
     o->c_rel = c_rel;
+    o->inv_c = inv_c;
     o->sb = sb;
     o->cb = cb;
     o->xb = xb;
     o->yb = yb;
+    o->lever = xb * ct + yb * st;
+    o->swing = -xb * st + yb * ct;
     o->deflection = -t_arm * sb - arm_e; /* (2.16) */
-    o->tbetad = tbetad;
-    o->rate = -cb * tbetad;
     o->wheel_x = cx + xb * ct + yb * st;
-    o->wheel_vx = speed - tbetad * s_rel + thetad * (-xb * st + yb * ct);
+    return ok;
+}
+
+/* The rates, from vs_kernel_arm_pos's positions: exact, by differentiating
+ * the circle constraint and the world height. */
+VS_KERNEL void vs_kernel_arm_rate(double qdi, double qd0, double thetad, double speed,
+                                  vs_kernel_arm *o)
+{
+    double tbetad = (qdi - qd0 + thetad * o->lever) * o->inv_c;
+    o->tbetad = tbetad;
+    o->rate = -o->cb * tbetad;
+    o->wheel_vx = speed - tbetad * o->s_rel + thetad * o->swing;
+}
+
+/* Positions and rates at once (the lanes). */
+VS_KERNEL int vs_kernel_arm_eval(double qi, double qdi, double qd0, double thetad, double cy,
+                                 double cx, double st, double ct, double speed, double radius,
+                                 double initial, double inv_t, double t_arm, double px,
+                                 double py, double arm_sign, double arm_e, vs_kernel_arm *o)
+{
+    int ok = vs_kernel_arm_pos(qi, cy, cx, st, ct, radius, initial, inv_t, t_arm, px, py,
+                               arm_sign, arm_e, o);
+    vs_kernel_arm_rate(qdi, qd0, thetad, speed, o);
     return ok;
 }
 
