@@ -68,52 +68,179 @@ int vs_run_channel_index(const vs_run *run, const char *name)
     return -1;
 }
 
+/* ---- the record: one row per output instant (run.h) ------------------------ */
+
+/* A row: t; q; q̇; q̈; per axle these ten (what needs the road to recompute) */
+enum { TYRE_DEFLECTION, TYRE_RATE, WHEEL_FORCE, DEFLECTION, RATE, SPRING_FORCE, DAMPER_FORCE,
+       BUMPSTOP_FORCE, FORCE_ANGLE, AREA_FACTOR, AXLE_VALUES };
+
+static int row_length(int n_dof, int n_axles) { return 1 + 3 * n_dof + AXLE_VALUES * n_axles; }
+
+static void fill_row(const vs_model *m, double t, const double *y, const vs_eval *e, double *row)
+{
+    const int n = m->n_dof;
+    row[0] = t;
+    memcpy(row + 1, y, 2 * (size_t)n * sizeof *row);
+    memcpy(row + 1 + 2 * n, e->qdd, (size_t)n * sizeof *row);
+    double *a = row + 1 + 3 * n;
+    for (int i = 0; i < m->n_axles; i++, a += AXLE_VALUES) {
+        const vs_axle_state *s = &e->axle[i];
+        a[TYRE_DEFLECTION] = s->tyre_deflection;
+        a[TYRE_RATE] = s->tyre_rate;
+        a[WHEEL_FORCE] = s->wheel_force;
+        a[DEFLECTION] = s->deflection;
+        a[RATE] = s->rate;
+        a[SPRING_FORCE] = s->spring_force;
+        a[DAMPER_FORCE] = s->damper_force;
+        a[BUMPSTOP_FORCE] = s->bumpstop_force;
+        a[FORCE_ANGLE] = s->phi;
+        /* the point follower's depth is its deflection: a ratio of two equal
+         * areas, 1 exactly, without their four atan2 calls */
+        a[AREA_FACTOR] = s->tyre_depth == -s->tyre_deflection
+                             ? 1.0
+                             : vs_tyre_area_factor(m->veh.axle[i].tyre.radius, s->tyre_deflection,
+                                                   s->tyre_depth);
+    }
+}
+
+/* Where channel c (in the order of vs_channel_names) comes from: its column
+ * in the row (>= 0), or -1 for measuring point *point's z, vz or az (*which 0-2). */
+static int channel_source(int n, int n_axles, int n_points, int c, int *point, int *which)
+{
+    const int A = 1 + 3 * n, kinematic[3] = {1, 1 + n, 1 + 2 * n}; /* q, q̇, q̈ */
+    if (c == 0)
+        return 0;
+    if (c < FIXED) /* cg z/vz/az, pitch angle/rate/acc */
+        return kinematic[(c - 1) % 3] + (c - 1) / 3;
+    c -= FIXED;
+    if (c < PER_POINT * n_points) {
+        *point = c / PER_POINT;
+        *which = c % PER_POINT;
+        return -1;
+    }
+    c -= PER_POINT * n_points;
+    if (c < PER_WHEEL * n_axles) { /* wheel z/vz/az, tyre deflection/rate, force */
+        int i = c / PER_WHEEL, f = c % PER_WHEEL;
+        return f < 3 ? kinematic[f] + 2 + i : A + AXLE_VALUES * i + TYRE_DEFLECTION + (f - 3);
+    }
+    c -= PER_WHEEL * n_axles;
+    if (c < PER_AXLE * n_axles) /* deflection, rate, spring/damper/bumpstop force */
+        return A + AXLE_VALUES * (c / PER_AXLE) + DEFLECTION + c % PER_AXLE;
+    c -= PER_AXLE * n_axles;
+    return A + AXLE_VALUES * (c / PER_TYRE) + FORCE_ANGLE + c % PER_TYRE;
+}
+
+/* A measuring point's z, vz, az from a row (model.c's one formula). */
+static void point_values(const double *row, int n, const double body[2], double out[3])
+{
+    vs_model_body_point(row + 1, row + 1 + n, row + 1 + 2 * n, body[0], body[1], &out[0], &out[1],
+                        &out[2]);
+}
+
+/* Every channel of a row; body: the measuring points' body coordinates. */
+static void values_from_row(int n, int n_axles, int n_points, const double (*body)[2],
+                            const double *row, double *out)
+{
+    const int count = FIXED + PER_POINT * n_points + (PER_WHEEL + PER_AXLE + PER_TYRE) * n_axles;
+    for (int c = 0, p, which; c < count; c++) {
+        int src = channel_source(n, n_axles, n_points, c, &p, &which);
+        if (src >= 0)
+            out[c] = row[src];
+    }
+    for (int p = 0; p < n_points; p++)
+        point_values(row, n, body[p], out + FIXED + PER_POINT * p);
+}
+
+static void points_body(const vs_model *m, double (*body)[2])
+{
+    for (int p = 0; p < m->veh.n_points; p++)
+        vs_model_point_body(m, p, &body[p][0], &body[p][1]);
+}
+
 void vs_channel_values(const vs_model *m, double t, const double *y, const vs_eval *e,
                        double *out)
 {
-    const int n = m->n_dof;
-    const double *q = y, *qd = y + n, *qdd = e->qdd;
-    int k = 0;
-#define PUT(value) (out[k++] = (value))
-    PUT(t);
-    PUT(q[0]); PUT(qd[0]); PUT(qdd[0]);
-    PUT(q[1]); PUT(qd[1]); PUT(qdd[1]);
-    for (int p = 0; p < m->veh.n_points; p++) {
-        double xb, yb, z, vz, az;
-        vs_model_point_body(m, p, &xb, &yb);
-        vs_model_body_point(q, qd, qdd, xb, yb, &z, &vz, &az);
-        PUT(z); PUT(vz); PUT(az);
-    }
-    for (int i = 0; i < m->n_axles; i++) {
-        const vs_axle_state *s = &e->axle[i];
-        PUT(q[2 + i]); PUT(qd[2 + i]); PUT(qdd[2 + i]);
-        PUT(s->tyre_deflection); PUT(s->tyre_rate); PUT(s->wheel_force);
-    }
-    for (int i = 0; i < m->n_axles; i++) {
-        const vs_axle_state *s = &e->axle[i];
-        PUT(s->deflection); PUT(s->rate); PUT(s->spring_force);
-        PUT(s->damper_force); PUT(s->bumpstop_force);
-    }
-    for (int i = 0; i < m->n_axles; i++) {
-        const vs_axle_state *s = &e->axle[i];
-        PUT(s->phi);
-        /* the point follower's depth is its deflection: a ratio of two equal
-         * areas, 1 exactly, without their four atan2 calls */
-        PUT(s->tyre_depth == -s->tyre_deflection
-                ? 1.0
-                : vs_tyre_area_factor(m->veh.axle[i].tyre.radius, s->tyre_deflection, s->tyre_depth));
-    }
-#undef PUT
+    double row[1 + 3 * VS_MAX_DOF + AXLE_VALUES * VS_MAX_AXLES], body[VS_MAX_POINTS][2];
+    fill_row(m, t, y, e, row);
+    points_body(m, body);
+    values_from_row(m->n_dof, m->n_axles, m->veh.n_points, (const double (*)[2])body, row, out);
 }
 
-/* Record every channel at output instant `slot`. */
-static void record(vs_run *r, const vs_model *m, size_t slot, double t, const double *y,
-                   const vs_eval *e)
+/* A measuring point's channels are finite when its row is: with every |value|
+ * at most 1e100 (the row's q, q̇, q̈ and the point's body coordinates), each of
+ * the few terms of z, vz, az (vs_model_body_point: products of at most three
+ * such numbers and a sine or cosine) is at most 1e300. */
+#define FINITE_BOUND 1e100
+
+static int first_bad_channel(const vs_run *r, const double *row)
 {
-    double values[VS_CHANNEL_MAX];
-    vs_channel_values(m, t, y, e, values);
-    for (int k = 0; k < r->n_channels; k++)
-        r->data[(size_t)k * r->capacity + slot] = values[k];
+    int bounded = 1;
+    for (int j = 0; j < r->row_len; j++)
+        bounded &= fabs(row[j]) <= FINITE_BOUND; /* false for inf and NaN */
+    for (int p = 0; p < r->n_points; p++)
+        bounded &= fabs(r->point_body[p][0]) <= FINITE_BOUND && fabs(r->point_body[p][1]) <= FINITE_BOUND;
+    if (bounded)
+        return -1;
+    double values[VS_CHANNEL_MAX]; /* rare: look at every channel */
+    values_from_row(r->n_dof, r->n_axles, r->n_points, (const double (*)[2])r->point_body, row, values);
+    for (int c = 0; c < r->n_channels; c++)
+        if (!isfinite(values[c]))
+            return c;
+    return -1;
+}
+
+int vs_run_record(vs_run *r, const vs_model *m, size_t slot, double t, const double *y,
+                  const vs_eval *e)
+{
+    if (slot == 0)
+        points_body(m, r->point_body);
+    double *row = r->rows + slot * (size_t)r->row_len;
+    fill_row(m, t, y, e, row);
+    int bad = first_bad_channel(r, row);
+    if (bad >= 0)
+        return bad;
+    r->n_out = slot + 1;
+    /* what happened on the road, sampled at the output instants */
+    for (int i = 0; i < m->n_axles; i++) {
+        if (e->axle[i].airborne && slot > 0)
+            r->t_airborne[i] += r->options.output_dt;
+        if (r->t_past_end[i] < 0 && e->axle[i].off_profile > 0)
+            r->t_past_end[i] = t;
+    }
+    return -1;
+}
+
+/* Lay out channel idx (and, for a measuring point, its other two) from the rows. */
+static void lay_out(vs_run *r, int idx)
+{
+    const size_t len = (size_t)r->row_len;
+    int p = 0, which = 0, src = channel_source(r->n_dof, r->n_axles, r->n_points, idx, &p, &which);
+    if (src >= 0) {
+        double *col = r->columns + (size_t)idx * r->capacity;
+        for (size_t k = 0; k < r->n_out; k++)
+            col[k] = r->rows[k * len + (size_t)src];
+        r->ready[idx] = 1;
+        return;
+    }
+    int first = FIXED + PER_POINT * p;
+    double *z = r->columns + (size_t)first * r->capacity, *vz = z + r->capacity, *az = vz + r->capacity;
+    for (size_t k = 0; k < r->n_out; k++) {
+        double v[3];
+        point_values(r->rows + k * len, r->n_dof, r->point_body[p], v);
+        z[k] = v[0];
+        vz[k] = v[1];
+        az[k] = v[2];
+    }
+    r->ready[first] = r->ready[first + 1] = r->ready[first + 2] = 1;
+}
+
+const double *vs_run_channel(const vs_run *run, int idx)
+{
+    /* the cache of a finished (immutable) record, so filled through a const run */
+    vs_run *r = (vs_run *)run;
+    if (!r->ready[idx])
+        lay_out(r, idx);
+    return r->columns + (size_t)idx * r->capacity;
 }
 
 static vs_status check_options(const vs_sim_options *o, size_t *n_out, int *steps_per_output,
@@ -176,19 +303,28 @@ static vs_status check_physical(const vs_vehicle *v, const vs_route *route,
     return VS_OK;
 }
 
-static vs_run *run_alloc(const vs_vehicle *v, size_t capacity)
+vs_run *vs_run_new(const vs_vehicle *v, size_t capacity)
 {
     vs_run *r = calloc(1, sizeof *r);
     if (!r)
         return NULL;
     r->n_channels = vs_channel_count(v);
+    r->n_dof = 2 + v->n_axles;
+    r->n_axles = v->n_axles;
+    r->n_points = v->n_points;
+    r->row_len = row_length(r->n_dof, r->n_axles);
+    size_t room = capacity ? capacity : 1;
     r->names = calloc((size_t)r->n_channels, sizeof *r->names);
-    r->data = malloc((size_t)r->n_channels * capacity * sizeof *r->data);
-    if (!r->names || !r->data) {
+    r->rows = malloc(room * (size_t)r->row_len * sizeof *r->rows);
+    r->columns = malloc((size_t)r->n_channels * room * sizeof *r->columns);
+    r->ready = calloc((size_t)r->n_channels, 1);
+    if (!r->names || !r->rows || !r->columns || !r->ready) {
         vs_run_free(r);
         return NULL;
     }
     r->capacity = capacity;
+    for (int i = 0; i < VS_MAX_AXLES; i++)
+        r->t_past_end[i] = -1;
     vs_channel_names(v, r->names);
     return r;
 }
@@ -198,7 +334,9 @@ void vs_run_free(vs_run *run)
     if (!run)
         return;
     free(run->names);
-    free(run->data);
+    free(run->rows);
+    free(run->columns);
+    free(run->ready);
     free(run);
 }
 
@@ -245,15 +383,10 @@ vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_o
         return s;
     m.wheel_equation = opt->wheel_equation;
 
-    vs_run *r = run_alloc(v, n_out);
+    vs_run *r = vs_run_new(v, n_out);
     if (!r)
         return vs_error_set(err, VS_ERR_MEMORY, "out of memory for %zu output instants", n_out);
-    r->options = *opt;
-    r->n_dof = m.n_dof;
-    r->n_axles = m.n_axles;
-    r->n_points = v->n_points;
-    for (int i = 0; i < m.n_axles; i++)
-        r->t_past_end[i] = -1;
+    r->options = *opt; /* before the first vs_run_record: it reads output_dt */
 
     if ((s = vs_equilibrium(&m, opt->equilibrium, &r->equilibrium, err)) != VS_OK) {
         vs_run_free(r);
@@ -278,28 +411,15 @@ vs_status vs_simulate(const vs_vehicle *v, const vs_route *route, const vs_sim_o
             status = stop_run(r, &m, t, y, 0, bad, err);
             break;
         }
-        record(r, &m, k, t, y, &e);
-        r->n_out = k + 1;
         /* a derived channel (a point's acceleration, a force) can overflow
          * while the state is still finite: nothing non-finite is handed out */
-        int bad_channel = -1;
-        for (int c = 0; c < r->n_channels && bad_channel < 0; c++)
-            if (!isfinite(r->data[(size_t)c * r->capacity + k]))
-                bad_channel = c;
+        int bad_channel = vs_run_record(r, &m, k, t, y, &e);
         if (bad_channel >= 0) {
-            r->n_out = k;
             status = vs_error_set(err, VS_ERR_DIVERGED, "simulation stopped at t = %.6g s: channel %s "
                                   "is no longer finite", t, r->names[bad_channel]);
             r->diverged = 1;
             r->t_stopped = t;
             break;
-        }
-        /* what happened on the road, sampled at the output instants */
-        for (int i = 0; i < m.n_axles; i++) {
-            if (e.axle[i].airborne && k > 0)
-                r->t_airborne[i] += opt->output_dt;
-            if (r->t_past_end[i] < 0 && e.axle[i].off_profile > 0)
-                r->t_past_end[i] = t;
         }
         for (int sub = 0; sub < per_output && k + 1 < n_out; sub++, step++) {
             /* a stop request (Ctrl-C) is honoured within 1024 steps, not at the end */

@@ -2,9 +2,16 @@
  *
  * vs_simulate copies the vehicle into a model, finds its equilibrium (or
  * starts where asked), integrates with classical RK4 at step dt and records
- * every channel of docs/reference.md ("Runs") at each output instant t = k·output_dt.
- * Channels are stored channel by channel (contiguous arrays), which is what
- * statistics, ride-comfort filters and CSV writers want. */
+ * each output instant t = k·output_dt (vs_run_record): one row of t, q, q̇, q̈
+ * and each axle's ten values that need the road (tyre deflection and rate,
+ * wheel force, suspension deflection and rate, spring, damper and bump-stop
+ * force, φ, area factor). Every channel of docs/reference.md ("Runs") is a
+ * column of these rows, or a measuring point's z, vz, az (from q, q̇, q̈).
+ * A channel is laid out channel by channel (a contiguous array, what
+ * statistics, ride-comfort filters and CSV writers want) when it is first
+ * asked for (vs_run_channel), and kept: a study that reads four channels
+ * pays for four, and the numbers are bit for bit those of an eager record
+ * (tests/lua/test_lazy_channels.lua). */
 #ifndef VS_RUN_H
 #define VS_RUN_H
 
@@ -50,7 +57,14 @@ typedef struct vs_run {
     char (*names)[VS_CHANNEL_NAME_MAX]; /* n_channels names                       */
     size_t n_out;                       /* output instants recorded               */
     size_t capacity;                    /* instants allocated                     */
-    double *data;                       /* n_channels × capacity, channel-major   */
+    int row_len;                        /* doubles per instant in rows            */
+    double *rows;                       /* capacity × row_len, instant-major (above) */
+    /* the channels laid out so far: n_channels × capacity, channel-major, the
+     * columns with ready[k] set (vs_run_channel fills the rest on demand;
+     * untouched columns are never written, so cost no pages) */
+    double *columns;
+    unsigned char *ready;
+    double point_body[VS_MAX_POINTS][2]; /* measuring points' body (x, y), from the model */
     vs_sim_options options;
     vs_equilibrium_result equilibrium;
     vs_vehicle vehicle;                 /* as simulated (preloads after equilibrium) */
@@ -61,6 +75,21 @@ typedef struct vs_run {
     int diverged;                       /* the run stopped early (see the error)           */
     double t_stopped;                   /* time of the last good state                     */
 } vs_run;
+
+/* A run of vehicle v with room for `capacity` output instants (nothing
+ * recorded yet), or NULL when out of memory. vs_simulate's allocation, for
+ * integrators that record runs themselves (batch.c). */
+vs_run *vs_run_new(const vs_vehicle *v, size_t capacity);
+
+/* Record output instant `slot` (< capacity, slots in order from 0) of run r:
+ * time t, state y = (q, q̇) of model m and its evaluation e there. Keeps the
+ * instant's row and what happened on the road (t_airborne, t_past_end), and
+ * sets r->n_out = slot + 1. Returns -1, or the index of the first channel
+ * that is not finite at this instant (then nothing is kept: r->n_out stays
+ * slot; a derived channel can overflow while the state is still finite).
+ * The one recording entry point: vs_simulate and lock-step batches call it. */
+int vs_run_record(vs_run *r, const vs_model *m, size_t slot, double t, const double *y,
+                  const vs_eval *e);
 
 /* Run a simulation. On VS_ERR_DIVERGED *out still holds the run up to the
  * last finite state (the caller frees it); other errors leave *out NULL.
@@ -74,10 +103,9 @@ void vs_run_free(vs_run *run);
 /* Index of a channel by name, or -1. */
 int vs_run_channel_index(const vs_run *run, const char *name);
 
-/* The n_out samples of channel idx. */
-static inline const double *vs_run_channel(const vs_run *run, int idx)
-{
-    return run->data + (size_t)idx * run->capacity;
-}
+/* The n_out samples of channel idx (0 <= idx < n_channels), laid out from
+ * the rows on the first call and kept (the run's cache: not to be called on
+ * one run from two threads at once; distinct runs are independent). */
+const double *vs_run_channel(const vs_run *run, int idx);
 
 #endif

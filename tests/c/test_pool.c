@@ -68,8 +68,10 @@ static void test_simulations_bit_identical(void)
         CHECK(seq.runs[i] && par.runs[i]);
         if (!seq.runs[i] || !par.runs[i])
             continue;
-        size_t bytes = (size_t)seq.runs[i]->n_channels * seq.runs[i]->capacity * sizeof(double);
-        identical &= memcmp(seq.runs[i]->data, par.runs[i]->data, bytes) == 0;
+        identical &= seq.runs[i]->n_out == par.runs[i]->n_out;
+        for (int c = 0; c < seq.runs[i]->n_channels && identical; c++)
+            identical &= memcmp(vs_run_channel(seq.runs[i], c), vs_run_channel(par.runs[i], c),
+                                seq.runs[i]->n_out * sizeof(double)) == 0;
         vs_run_free(seq.runs[i]);
         vs_run_free(par.runs[i]);
     }
