@@ -6,10 +6,12 @@
 #include <complex.h>
 #include <fftw3.h>
 #include <math.h>
+#include <pthread.h>
 #include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
-#include "spectrum.h"
+#include "fft_plans.h"
 
 #define VS_PI 3.14159265358979323846
 #define VS_SQRT2 1.41421356237309504880
@@ -145,6 +147,87 @@ static size_t fft_size(size_t n)
  * beyond the fs/5 up to which the weighting is required to hold. */
 #define TAPER_START 0.4
 
+/* The multipliers of bins 0..nfft/2: W(f_k)·taper(f_k)/nfft. */
+static void filter_values(vs_weighting w, size_t nfft, double dt, double complex *h)
+{
+    size_t nc = nfft / 2 + 1;
+    double df = 1.0 / ((double)nfft * dt), scale = 1.0 / (double)nfft;
+    double f_taper = TAPER_START / dt, f_nyq = 0.5 / dt;
+    for (size_t k = 0; k < nc; k++) {
+        double f = (double)k * df, taper = 1.0;
+        if (f > f_taper) /* raised cosine from 0.4·fs to 0 at fs/2 */
+            taper = 0.5 * (1.0 + cos(VS_PI * (f - f_taper) / (f_nyq - f_taper)));
+        h[k] = response(w, f) * (taper * scale);
+    }
+}
+
+/* The multipliers, computed once per (weighting, length, dt) and kept: a
+ * study weights thousands of records of a few lengths, and the exact W(f)
+ * (complex divisions, a cosine per bin) cost more than the two FFTs. Kept
+ * values are never changed; an entry in use (users > 0) is never replaced;
+ * the least recently used idle one is, when all FILTERS_KEPT are taken or
+ * FILTERS_BYTES would be exceeded (then the values are the caller's own). */
+#define FILTERS_KEPT 16
+#define FILTERS_BYTES (64u << 20)
+static struct filter {
+    vs_weighting w;
+    size_t nfft;
+    double dt;
+    double complex *h;
+    int users;
+    unsigned long used;
+} filters[FILTERS_KEPT];
+static unsigned long filters_clock;
+static pthread_mutex_t filters_lock = PTHREAD_MUTEX_INITIALIZER;
+
+/* The multipliers for (w, nfft, dt) and the slot to give back (-1: the
+ * caller's own, to free); NULL when out of memory. */
+static const double complex *filter_get(vs_weighting w, size_t nfft, double dt, int *slot)
+{
+    size_t bytes = (nfft / 2 + 1) * sizeof(double complex), total = 0;
+    pthread_mutex_lock(&filters_lock);
+    int victim = -1;
+    for (int i = 0; i < FILTERS_KEPT; i++) {
+        struct filter *f = &filters[i];
+        if (f->h && f->w == w && f->nfft == nfft && f->dt == dt) {
+            f->users++;
+            f->used = ++filters_clock;
+            pthread_mutex_unlock(&filters_lock);
+            *slot = i;
+            return f->h;
+        }
+        if (f->h)
+            total += (f->nfft / 2 + 1) * sizeof(double complex);
+        if (f->users == 0 && (victim < 0 || !f->h || (filters[victim].h && f->used < filters[victim].used)))
+            victim = i;
+    }
+    if (victim >= 0 && filters[victim].h)
+        total -= (filters[victim].nfft / 2 + 1) * sizeof(double complex);
+    double complex *h = malloc(bytes);
+    if (h)
+        filter_values(w, nfft, dt, h);
+    *slot = -1;
+    if (h && victim >= 0 && total + bytes <= FILTERS_BYTES) {
+        struct filter *f = &filters[victim];
+        free(f->h);
+        *f = (struct filter){w, nfft, dt, h, 1, ++filters_clock};
+        *slot = victim;
+    }
+    pthread_mutex_unlock(&filters_lock);
+    return h;
+}
+
+static void filter_put(const double complex *h, int slot)
+{
+    if (slot < 0) {
+        free((void *)h);
+        return;
+    }
+    pthread_mutex_lock(&filters_lock);
+    filters[slot].users--;
+    pthread_mutex_unlock(&filters_lock);
+}
+
 vs_status vs_weight(const double *x, size_t n, double dt, vs_weighting w, double *out,
                     vs_error *err)
 {
@@ -173,44 +256,32 @@ vs_status vs_weight(const double *x, size_t n, double dt, vs_weighting w, double
         return vs_error_set(err, VS_ERR_INPUT, "%zu samples are too many to weight", n);
     double *buf = fftw_malloc(nfft * sizeof *buf);
     fftw_complex *spec = fftw_malloc(nc * sizeof *spec);
-    if (!buf || !spec) {
+    int slot = -1;
+    const double complex *h = buf && spec ? filter_get(w, nfft, dt, &slot) : NULL;
+    if (!buf || !spec || !h) {
         fftw_free(buf);
         fftw_free(spec);
         return vs_error_set(err, VS_ERR_MEMORY, "weighting %zu samples: out of memory", n);
     }
-    vs_fftw_lock();
-    fftw_plan fwd = fftw_plan_dft_r2c_1d((int)nfft, buf, spec, FFTW_ESTIMATE);
-    fftw_plan inv = fftw_plan_dft_c2r_1d((int)nfft, spec, buf, FFTW_ESTIMATE);
-    vs_fftw_unlock();
+    fftw_plan fwd = vs_fft_plan(VS_FFT_R2C, nfft), inv = vs_fft_plan(VS_FFT_C2R, nfft);
     if (!fwd || !inv) {
-        vs_fftw_lock();
-        if (fwd)
-            fftw_destroy_plan(fwd);
-        if (inv)
-            fftw_destroy_plan(inv);
-        vs_fftw_unlock();
+        vs_fft_plan_release(fwd);
+        vs_fft_plan_release(inv);
+        filter_put(h, slot);
         fftw_free(buf);
         fftw_free(spec);
         return vs_error_set(err, VS_ERR_MEMORY, "weighting: FFTW could not plan a transform of %zu points", nfft);
     }
     memcpy(buf, x, n * sizeof *buf);
     memset(buf + n, 0, (nfft - n) * sizeof *buf);
-    fftw_execute(fwd);
-    double df = 1.0 / ((double)nfft * dt), scale = 1.0 / (double)nfft;
-    double f_taper = TAPER_START / dt, f_nyq = 0.5 / dt;
-    for (size_t k = 0; k < nc; k++) {
-        double f = (double)k * df, taper = 1.0;
-        if (f > f_taper) /* raised cosine from 0.4·fs to 0 at fs/2 */
-            taper = 0.5 * (1.0 + cos(VS_PI * (f - f_taper) / (f_nyq - f_taper)));
-        double complex h = response(w, f) * (taper * scale);
-        spec[k] *= h; /* <complex.h> before <fftw3.h>: fftw_complex is double complex */
-    }
-    fftw_execute(inv);
+    fftw_execute_dft_r2c(fwd, buf, spec);
+    for (size_t k = 0; k < nc; k++)
+        spec[k] *= h[k]; /* <complex.h> before <fftw3.h>: fftw_complex is double complex */
+    fftw_execute_dft_c2r(inv, spec, buf);
     memcpy(out, buf, n * sizeof *out);
-    vs_fftw_lock();
-    fftw_destroy_plan(fwd);
-    fftw_destroy_plan(inv);
-    vs_fftw_unlock();
+    vs_fft_plan_release(fwd);
+    vs_fft_plan_release(inv);
+    filter_put(h, slot);
     fftw_free(buf);
     fftw_free(spec);
     return VS_OK;

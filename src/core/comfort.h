@@ -24,11 +24,13 @@
  * instruments, eq. (2) of §6.3.1) by default, linear integration on request.
  *
  * Thread safety: everything is reentrant except FFTW's planner, which is not
- * thread-safe; vs_weight (and spectrum.c) create and destroy their plans under
- * one process-wide mutex (vs_fftw_lock in spectrum.h) with FFTW_ESTIMATE and
- * execute them outside it, so vs_weight may be called from several threads at
- * once. Anything else in the process that plans FFTW transforms should take
- * the same lock. */
+ * thread-safe; vs_weight (and spectrum.c) take their plans from fft_plans.h,
+ * made once per length under one process-wide mutex (vs_fftw_lock in
+ * spectrum.h) with FFTW_ESTIMATE and executed outside it on the caller's
+ * arrays, so vs_weight may be called from several threads at once. W(f) on
+ * a record's bins is likewise computed once per (weighting, length, dt) and
+ * kept (comfort.c). Anything else in the process that plans FFTW transforms
+ * should take the same lock. */
 #ifndef VS_COMFORT_H
 #define VS_COMFORT_H
 

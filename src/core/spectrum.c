@@ -1,5 +1,6 @@
 /* spectrum.c — amplitude spectrum and Welch PSD through FFTW (spectrum.h). */
 #include "spectrum.h"
+#include "fft_plans.h"
 
 #include <fftw3.h>
 #include <math.h>
@@ -85,9 +86,7 @@ static vs_status transform(const double *x, double dt, size_t m, size_t step, si
         st = vs_error_set(err, VS_ERR_MEMORY, "spectrum of %zu-sample segments: out of memory", m);
         goto done;
     }
-    vs_fftw_lock();
-    plan = fftw_plan_dft_r2c_1d((int)m, buf, spec, FFTW_ESTIMATE);
-    vs_fftw_unlock();
+    plan = vs_fft_plan(VS_FFT_R2C, m);
     if (!plan) {
         st = vs_error_set(err, VS_ERR_MEMORY, "spectrum: FFTW could not plan %zu points", m);
         goto done;
@@ -108,7 +107,7 @@ static vs_status transform(const double *x, double dt, size_t m, size_t step, si
         }
         for (size_t j = 0; j < m; j++)
             buf[j] = (seg[j] - mean) * w[j];
-        fftw_execute(plan);
+        fftw_execute_dft_r2c(plan, buf, spec);
         for (size_t k = 0; k < nc; k++) {
             double p = spec[k][0] * spec[k][0] + spec[k][1] * spec[k][1];
             v[k] += power ? p : sqrt(p);
@@ -130,11 +129,7 @@ static vs_status transform(const double *x, double dt, size_t m, size_t step, si
     out->averages = averages;
     out->window = window;
 done:
-    if (plan) {
-        vs_fftw_lock();
-        fftw_destroy_plan(plan);
-        vs_fftw_unlock();
-    }
+    vs_fft_plan_release(plan);
     fftw_free(buf);
     fftw_free(spec);
     free(w);

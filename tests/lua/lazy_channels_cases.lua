@@ -1,7 +1,8 @@
 -- lazy_channels_cases — the runs whose every channel test_lazy_channels.lua
 -- compares, bit for bit, with what main recorded before channels became lazy
 -- (lazy_channels_reference.lua, written by lazy_channels_record.lua).
--- Each case: a name and a function returning the run.
+-- Each case: a name and a function returning the run. M.weightings(fn): the
+-- weighted records and spectra test_weighting_bits.lua compares the same way.
 local M = {}
 
 -- The fingerprint of a channel: its length, FNV-1a (32 bit) over the %a
@@ -54,5 +55,19 @@ M.cases = {
       local v = vs.vehicle.load(vs.data_dir .. "/vehicles/okapi6x6.lua")
       return vs.simulate(v, vs.route.named "ditch_bump", { speed = 30, tyre = "sector" }) end },
 }
+
+function M.weightings(fn)
+  local core = require "vehsim.core"
+  for _, n in ipairs { 1, 7, 100, 2001, 20071 } do
+    local x = {}
+    for i = 1, n do x[i] = math.sin(i * 0.37) + 0.3 * math.cos(i * 1.1) + 0.01 * i end
+    for _, w in ipairs { "Wb", "Wk", "Wd", "Wc", "We", "Wj", "Wf" } do
+      for _, dt in ipairs { 0.01, 0.001 } do
+        fn(string.format("%s n=%d dt=%g", w, n, dt), M.fingerprint(core.comfort.weight(x, dt, w)))
+      end
+    end
+    if n > 2 then fn(string.format("amplitude n=%d", n), M.fingerprint(core.spectrum.amplitude(x, 0.01, {}).value)) end
+  end
+end
 
 return M
