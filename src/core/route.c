@@ -5,6 +5,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdatomic.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -146,6 +147,10 @@ static void point_name(char *buf, size_t size, const size_t *line, size_t order)
         snprintf(buf, size, "point %zu", order + 1);
 }
 
+/* Spline set-ups so far (vs_route_splines_built): what a test counts to see
+ * that a study builds each of its routes once. */
+static atomic_size_t splines_built;
+
 static vs_status route_build(vs_route **out, const double *x, const double *y, const size_t *line,
                              size_t n, vs_route_duplicates dup, const char *what, vs_error *err)
 {
@@ -236,6 +241,7 @@ static vs_status route_build(vs_route **out, const double *x, const double *y, c
     }
     spline_overshoot(r);
     spline_power_form(r);
+    atomic_fetch_add(&splines_built, 1);
     if (vs_route_wild(r) && dup == VS_ROUTE_REFUSE) {
         s = vs_error_set(err, VS_ERR_INPUT,
                          "%s: the spline through the points swings to y = %.4g m at x = %.6g, "
@@ -249,6 +255,8 @@ static vs_status route_build(vs_route **out, const double *x, const double *y, c
     *out = r;
     return VS_OK;
 }
+
+size_t vs_route_splines_built(void) { return atomic_load(&splines_built); }
 
 int vs_route_wild(const vs_route *r)
 {

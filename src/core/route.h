@@ -128,4 +128,8 @@ double vs_route_max_height(const vs_route *r, vs_route_cursor *cursor, double x0
 int vs_route_ray(const vs_route *r, vs_route_cursor *cursor, double x0, double y0, double ux,
                  double uy, double smax, double *s);
 
+/* Routes whose spline has been set up since the process started (a debug
+ * counter: a study's routes are built once and shared, never per simulation). */
+size_t vs_route_splines_built(void);
+
 #endif

@@ -3,6 +3,8 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "fft_plans.h"
+#include "route.h"
 #include "vs_lua.h"
 
 /* core.is_terminal(fd): progress goes to stderr only when someone watches. */
@@ -22,6 +24,18 @@ static int wall_clock(lua_State *L)
     return 1;
 }
 
+/* core.counters(): { splines = routes set up, fft_plans = FFTW plans made }
+ * since the process started, for tests that a study sets each up once. */
+static int counters(lua_State *L)
+{
+    lua_createtable(L, 0, 2);
+    lua_pushinteger(L, (lua_Integer)vs_route_splines_built());
+    lua_setfield(L, -2, "splines");
+    lua_pushinteger(L, (lua_Integer)vs_fft_plans_made());
+    lua_setfield(L, -2, "fft_plans");
+    return 1;
+}
+
 int luaopen_vehsim_core(lua_State *L)
 {
     lua_newtable(L);
@@ -29,6 +43,8 @@ int luaopen_vehsim_core(lua_State *L)
     lua_setfield(L, -2, "version");
     lua_pushcfunction(L, wall_clock);
     lua_setfield(L, -2, "wall_clock");
+    lua_pushcfunction(L, counters);
+    lua_setfield(L, -2, "counters");
     lua_pushcfunction(L, is_terminal);
     lua_setfield(L, -2, "is_terminal");
     vs_lua_push_set_module_dir(L);
