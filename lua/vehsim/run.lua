@@ -45,29 +45,37 @@ for _, stat in ipairs { "rms", "min", "max", "mean" } do
   methods[stat] = function(self, name, t0, t1) return self:stats(name, t0, t1)[stat] end
 end
 
--- Names of the run's measuring points, in the vehicle's order.
-function methods:points()
-  local names, seen = {}, {}
-  for _, ch in ipairs(self:channels()) do
+-- What this file works out once per run (a run never changes): its channel
+-- names as a set, measuring points, axle count, output interval and time
+-- channel. A study asks a run for four criteria, each of which would
+-- otherwise rebuild these (and copy the whole time channel) every time.
+-- Private: what is handed out is a copy.
+local memo = setmetatable({}, { __mode = "k" })
+local function known(run)
+  local m = memo[run]
+  if m then return m end
+  local names, points, seen, axles = {}, {}, {}, 0
+  for _, ch in ipairs(run:channels()) do
+    names[ch] = true
     local p = ch:match "^(.-)%.az$"
     if p and p ~= "cg" and not p:match "^wheel%d$" and not seen[p] then
       seen[p] = true
-      names[#names + 1] = p
+      points[#points + 1] = p
     end
+    if ch:match "^axle%d+%.deflection$" then axles = axles + 1 end
   end
-  return names
+  m = { names = names, points = points, axles = axles }
+  memo[run] = m
+  return m
 end
 
-function methods:axles()
-  local n = 0
-  for _, ch in ipairs(self:channels()) do
-    if ch:match "^axle%d+%.deflection$" then n = n + 1 end
-  end
-  return n
-end
+-- Names of the run's measuring points, in the vehicle's order.
+function methods:points() return { table.unpack(known(self).points) } end
+
+function methods:axles() return known(self).axles end
 
 function methods:criterion(n, t0, t1)
-  local c = legacy.criterion(n, self:axles(), self:points())
+  local c = legacy.criterion(n, known(self).axles, known(self).points)
   if c.stat == "vdv4h" then return self:vdv4h(c.target, t0, t1) end
   return self:stats(c.channel, t0, t1)[c.stat]
 end
@@ -129,12 +137,7 @@ end
 
 -- ---- ride comfort (docs/theory/ride-comfort.md) ------------------------------------------
 
-local function has_channel(run, name)
-  for _, ch in ipairs(run:channels()) do
-    if ch == name then return true end
-  end
-  return false
-end
+local function has_channel(run, name) return known(run).names[name] == true end
 
 -- target -> channel, default weighting (nil: none known, must be explicit)
 local function resolve(run, target, fname)
@@ -144,7 +147,7 @@ local function resolve(run, target, fname)
   end
   if target == "cg" or target == "cg.az" then return "cg.az", "Wb" end
   if target == "pitch" or target == "pitch.acc" then return "pitch.acc", "We" end
-  for _, p in ipairs(run:points()) do
+  for _, p in ipairs(known(run).points) do
     if target == p or target == p .. ".az" then return p .. ".az", "Wb" end
   end
   if has_channel(run, target) then return target, nil end
@@ -169,8 +172,11 @@ local function check_time(fname, name, v)
   if v ~= nil and type(v) ~= "number" then fail("run:%s: %s must be a number (s), got %s", fname, name, type(v)) end
 end
 
+-- the output interval and the time channel (read only: never handed out)
 local function run_dt(run)
-  local t = run:channel "time"
+  local m = known(run)
+  if not m.time then m.time = run:channel "time" end
+  local t = m.time
   if #t < 2 then fail("run has %d output instant(s): too few for ride comfort", #t) end
   return (t[#t] - t[1]) / (#t - 1), t
 end
