@@ -72,12 +72,27 @@ local function vehicle_at(x)
   return v
 end
 
-local function mean_vdv(v, s)
-  local e = scenario_entry(s)
-  local road = vs.route.named(e.route)
-  local run = vs.simulate(v, road, { speed = s.speed, tyre = e.options.tyre,
-                                     t_end = road:finish() / (s.speed / 3.6) })
-  return objective { run }
+-- the mean VDV(4h) of each vehicle on each scenario: every run in one
+-- parallel batch (runs are bit-identical whatever the worker count)
+local function mean_vdvs(vehicles)
+  local jobs = {}
+  for _, v in ipairs(vehicles) do
+    for _, s in ipairs(scenarios) do
+      local e = scenario_entry(s)
+      local road = vs.route.named(e.route)
+      jobs[#jobs + 1] = { v, road, { speed = s.speed, tyre = e.options.tyre,
+                                     t_end = road:finish() / (s.speed / 3.6) } }
+    end
+  end
+  local runs, errors = vs.simulate_many(jobs)
+  local table_ = {}
+  for i, run in ipairs(runs) do
+    if not run then error(errors[i], 0) end
+    local k, j = (i - 1) // #scenarios + 1, (i - 1) % #scenarios + 1
+    table_[k] = table_[k] or {}
+    table_[k][j] = objective { run }
+  end
+  return table_
 end
 
 local wanted, method = {}, "lfopc"
@@ -114,10 +129,9 @@ if all or wanted.combined then
   print(string.format("\none damper for all seven scenarios: X = %s, mean objective %.2f -> %.2f",
                       table.concat(xs, " "), best.baseline_f, best.f))
   print(string.format("\n%-10s %14s %14s %14s", "scenario", "Damper_new", "Suggestion 1", "combined opt."))
-  local v_sugg, v_comb = vehicle_at(suggestion1), best.vehicle
-  for _, s in ipairs(scenarios) do
-    print(string.format("%-10s %14.2f %14.2f %14.2f", s.name, mean_vdv(vehicle, s), mean_vdv(v_sugg, s),
-                        mean_vdv(v_comb, s)))
+  local m = mean_vdvs { vehicle, vehicle_at(suggestion1), best.vehicle }
+  for j, s in ipairs(scenarios) do
+    print(string.format("%-10s %14.2f %14.2f %14.2f", s.name, m[1][j], m[2][j], m[3][j]))
   end
   print("(mean of the four VDV(4h); the thesis, Tables 5.4-5.6: dirt 60 km/h 22.45 -> 16.57 with Suggestion 1, " ..
         "ditch 30 km/h 65.07 -> 46.60, Belgian 40 km/h 22.28 -> 24.01)")
