@@ -210,20 +210,29 @@ int vs_run_record(vs_run *r, const vs_model *m, size_t slot, double t, const dou
     return -1;
 }
 
-/* Lay out channel idx (and, for a measuring point, its other two) from the rows. */
-static void lay_out(vs_run *r, int idx)
+/* Lay out channel idx (and, for a measuring point, its other two) from the
+ * rows; 0, or -1 when out of memory. */
+static int lay_out(vs_run *r, int idx)
 {
-    const size_t len = (size_t)r->row_len;
+    const size_t len = (size_t)r->row_len, room = r->n_out ? r->n_out : 1;
     int p = 0, which = 0, src = channel_source(r->n_dof, r->n_axles, r->n_points, idx, &p, &which);
     if (src >= 0) {
-        double *col = r->columns + (size_t)idx * r->capacity;
+        double *col = malloc(room * sizeof *col);
+        if (!col)
+            return -1;
         for (size_t k = 0; k < r->n_out; k++)
             col[k] = r->rows[k * len + (size_t)src];
-        r->ready[idx] = 1;
-        return;
+        r->column[idx] = col;
+        return 0;
     }
     int first = FIXED + PER_POINT * p;
-    double *z = r->columns + (size_t)first * r->capacity, *vz = z + r->capacity, *az = vz + r->capacity;
+    double *z = malloc(room * sizeof *z), *vz = malloc(room * sizeof *vz), *az = malloc(room * sizeof *az);
+    if (!z || !vz || !az) {
+        free(z);
+        free(vz);
+        free(az);
+        return -1;
+    }
     for (size_t k = 0; k < r->n_out; k++) {
         double v[3];
         point_values(r->rows + k * len, r->n_dof, r->point_body[p], v);
@@ -231,16 +240,23 @@ static void lay_out(vs_run *r, int idx)
         vz[k] = v[1];
         az[k] = v[2];
     }
-    r->ready[first] = r->ready[first + 1] = r->ready[first + 2] = 1;
+    /* the point's three channels together: one sine and cosine per instant */
+    free(r->column[first]);
+    free(r->column[first + 1]);
+    free(r->column[first + 2]);
+    r->column[first] = z;
+    r->column[first + 1] = vz;
+    r->column[first + 2] = az;
+    return 0;
 }
 
 const double *vs_run_channel(const vs_run *run, int idx)
 {
     /* the cache of a finished (immutable) record, so filled through a const run */
     vs_run *r = (vs_run *)run;
-    if (!r->ready[idx])
-        lay_out(r, idx);
-    return r->columns + (size_t)idx * r->capacity;
+    if (!r->column[idx] && lay_out(r, idx) != 0)
+        return NULL;
+    return r->column[idx];
 }
 
 static vs_status check_options(const vs_sim_options *o, size_t *n_out, int *steps_per_output,
@@ -316,9 +332,8 @@ vs_run *vs_run_new(const vs_vehicle *v, size_t capacity)
     size_t room = capacity ? capacity : 1;
     r->names = calloc((size_t)r->n_channels, sizeof *r->names);
     r->rows = malloc(room * (size_t)r->row_len * sizeof *r->rows);
-    r->columns = malloc((size_t)r->n_channels * room * sizeof *r->columns);
-    r->ready = calloc((size_t)r->n_channels, 1);
-    if (!r->names || !r->rows || !r->columns || !r->ready) {
+    r->column = calloc((size_t)r->n_channels, sizeof *r->column);
+    if (!r->names || !r->rows || !r->column) {
         vs_run_free(r);
         return NULL;
     }
@@ -335,8 +350,10 @@ void vs_run_free(vs_run *run)
         return;
     free(run->names);
     free(run->rows);
-    free(run->columns);
-    free(run->ready);
+    if (run->column)
+        for (int k = 0; k < run->n_channels; k++)
+            free(run->column[k]);
+    free(run->column);
     free(run);
 }
 

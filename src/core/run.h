@@ -59,11 +59,9 @@ typedef struct vs_run {
     size_t capacity;                    /* instants allocated                     */
     int row_len;                        /* doubles per instant in rows            */
     double *rows;                       /* capacity × row_len, instant-major (above) */
-    /* the channels laid out so far: n_channels × capacity, channel-major, the
-     * columns with ready[k] set (vs_run_channel fills the rest on demand;
-     * untouched columns are never written, so cost no pages) */
-    double *columns;
-    unsigned char *ready;
+    /* the channels laid out so far: column[k] holds channel k's n_out
+     * samples, or is NULL until vs_run_channel first asks for it */
+    double **column;
     double point_body[VS_MAX_POINTS][2]; /* measuring points' body (x, y), from the model */
     vs_sim_options options;
     vs_equilibrium_result equilibrium;
@@ -105,7 +103,8 @@ int vs_run_channel_index(const vs_run *run, const char *name);
 
 /* The n_out samples of channel idx (0 <= idx < n_channels), laid out from
  * the rows on the first call and kept (the run's cache: not to be called on
- * one run from two threads at once; distinct runs are independent). */
+ * one run from two threads at once; distinct runs are independent). NULL
+ * only when the memory for a first layout runs out. */
 const double *vs_run_channel(const vs_run *run, int idx);
 
 #endif

@@ -375,6 +375,15 @@ static int l_equilibrium(lua_State *L)
     return 1;
 }
 
+/* Channel k's samples (laid out on first use: run.h), or a Lua error. */
+static const double *channel_data(lua_State *L, const vs_run *r, int k)
+{
+    const double *x = vs_run_channel(r, k);
+    if (!x)
+        vs_lua_error(L, "out of memory laying out channel '%s' (%zu samples)", r->names[k], r->n_out);
+    return x;
+}
+
 static int channel_or_error(lua_State *L, const vs_run *r, int arg)
 {
     const char *name = vs_lua_check_text(L, arg, "channel");
@@ -388,7 +397,7 @@ static int run_channel(lua_State *L)
 {
     const vs_run *r = check_run(L, 1);
     int k = channel_or_error(L, r, 2);
-    vs_lua_push_array(L, vs_run_channel(r, k), r->n_out);
+    vs_lua_push_array(L, channel_data(L, r, k), r->n_out);
     return 1;
 }
 
@@ -413,7 +422,7 @@ static int run_stats(lua_State *L)
 {
     const vs_run *r = check_run(L, 1);
     int k = channel_or_error(L, r, 2);
-    const double *t = vs_run_channel(r, 0);
+    const double *t = channel_data(L, r, 0);
     size_t first = 0, last = r->n_out;
     if (!lua_isnoneornil(L, 3) || !lua_isnoneornil(L, 4)) {
         double t0 = vs_lua_opt_number(L, 3, -INFINITY), t1 = vs_lua_opt_number(L, 4, INFINITY);
@@ -423,7 +432,7 @@ static int run_stats(lua_State *L)
         if (first >= last)
             return vs_lua_error(L, "stats: no output instant in [%f, %f]", t0, t1);
     }
-    vs_stats s = vs_stats_of(vs_run_channel(r, k) + first, last - first);
+    vs_stats s = vs_stats_of(channel_data(L, r, k) + first, last - first);
     lua_createtable(L, 0, 5);
     set_number(L, "rms", s.rms);
     set_number(L, "min", s.min);
@@ -510,7 +519,7 @@ static int run_gc(lua_State *L)
 static int run_tostring(lua_State *L)
 {
     const vs_run *r = check_run(L, 1);
-    const double *t = vs_run_channel(r, 0);
+    const double *t = channel_data(L, r, 0);
     lua_pushfstring(L, "run: %s, %d km/h, t = 0 .. %f s, %d outputs, %d channels%s",
                     r->vehicle.name, (int)lround(r->options.speed * 3.6),
                     r->n_out ? t[r->n_out - 1] : 0.0, (int)r->n_out, r->n_channels,
