@@ -51,8 +51,12 @@
 --   max_frames = 1500 (refuse bigger GIFs)
 local plot = require "vehsim.plot"
 local G = require "vehsim.gnuplot"
+local gif = require "vehsim.gif"
+local simulation = require "vehsim.simulation" -- the number of cores to draw on
 local util = require "vehsim.util"
 local sandbox = require "vehsim.sandbox"
+local files = require "vehsim.files"
+local interrupt = require "vehsim.interrupt"
 
 local M = {}
 
@@ -230,7 +234,37 @@ local function is_closed(set)
   return n >= 3 and math.abs(set.x[1] - set.x[n]) < 1e-9 and math.abs(set.y[1] - set.y[n]) < 1e-9
 end
 
-local function frame_script(L, P, geometry, fr, view, route, opts)
+-- The road for every frame at once: sampled over all that comes into view at the density
+-- a frame's own sampling had (1200 points a view's width), each point formatted once
+-- (sampling and formatting each frame afresh was most of the script's making).
+local ROAD_POINTS = 1200
+local function road_rows(P, route, view, ks)
+  local lo, hi = view.a, view.b
+  if view.follow then
+    lo = P.speed * P.time[ks[1]] + view.centre - view.width / 2
+    hi = P.speed * P.time[ks[#ks]] + view.centre + view.width / 2
+  end
+  lo, hi = math.max(lo, route:start()), math.min(hi, route:finish())
+  local road = { xs = {}, rows = {} }
+  if not (lo < hi) then return road end
+  local xs, ys = plot.route_samples(route, { from = lo, to = hi,
+                                             max_points = math.max(10, math.ceil(ROAD_POINTS * (hi - lo) / view.width) + 2) })
+  for i = 1, #xs do road.rows[i] = num(xs[i]) .. " " .. num(P.k * ys[i]) end
+  road.xs = xs
+  return road
+end
+
+-- the first index whose x is > a (binary search)
+local function first_after(xs, a)
+  local lo, hi = 1, #xs + 1
+  while lo < hi do
+    local mid = (lo + hi) // 2
+    if xs[mid] > a then hi = mid else lo = mid + 1 end
+  end
+  return lo
+end
+
+local function frame_script(L, P, geometry, fr, view, route, road, opts)
   local a, b
   if view.follow then
     local centre = fr.x + view.centre
@@ -238,12 +272,16 @@ local function frame_script(L, P, geometry, fr, view, route, opts)
   else
     a, b = view.a, view.b
   end
-  -- the road: a closed polygon down to the bottom of the view
-  local xs, ys = plot.route_samples(route, { from = math.max(a, route:start()), to = math.min(b, route:finish()),
-                                           max_points = 1200 })
+  -- the road: a closed polygon down to the bottom of the view; its ends where the view
+  -- cuts it, the shared samples between them
+  local a1, b1 = math.max(a, route:start()), math.min(b, route:finish())
   local rows = {}
   if a < route:start() then rows[#rows + 1] = num(a) .. " " .. num(P.k * route:height(route:start())) end
-  for i = 1, #xs do rows[#rows + 1] = num(xs[i]) .. " " .. num(P.k * ys[i]) end
+  rows[#rows + 1] = num(a1) .. " " .. num(P.k * route:height(a1))
+  local i0, i1 = first_after(road.xs, a1), first_after(road.xs, b1) - 1
+  if i1 >= i0 and road.xs[i1] == b1 then i1 = i1 - 1 end
+  if i1 >= i0 then rows[#rows + 1] = table.concat(road.rows, "\n", i0, i1) end
+  rows[#rows + 1] = num(b1) .. " " .. num(P.k * route:height(b1))
   if b > route:finish() then rows[#rows + 1] = num(b) .. " " .. num(P.k * route:height(route:finish())) end
   local road_line = table.concat(rows, "\n")
   block(L, "$road", { road_line })
@@ -328,6 +366,13 @@ end
 -- M.animate in its phases: check the arguments, the outline, the output
 -- instants to draw, the view (what is on screen), the gnuplot script, render.
 
+-- The options of vs.animate: its own and, of the plot options, those a side view has.
+local ANIMATE_OPTIONS = {}
+for _, k in ipairs { "geometry", "route", "from", "to", "every", "fps", "delay", "width", "zoom", "follow",
+                     "exaggerate", "arms", "at", "max_frames", "title", "size", "xlabel", "ylabel" } do
+  ANIMATE_OPTIONS[k] = true
+end
+
 -- Phase 1: the arguments. Returns the file's extension, opts and the route.
 local function check_animate(run, file, opts)
   if not util.is(run, "run") then fail("run must be a simulation run") end
@@ -337,6 +382,7 @@ local function check_animate(run, file, opts)
   if ext ~= "gif" and ext ~= "png" then fail("file %q must end in .gif (animation) or .png (one frame)", file) end
   opts = opts or {}
   if type(opts) ~= "table" then fail("opts must be a table") end
+  util.check_options("vs.animate", opts, ANIMATE_OPTIONS)
   for _, key in ipairs { "width", "zoom", "exaggerate", "fps", "delay", "max_frames", "every" } do
     positive(opts, key, key == "every" or key == "max_frames")
   end
@@ -452,8 +498,9 @@ local function animation_view(P, geometry, route, ks, opts)
   return view
 end
 
--- Phase 5: the gnuplot script, its "set output" line left for G.render to fill.
--- Returns the lines and the index of that line.
+-- Phase 5: the gnuplot script: its head (the terminal, its "set output" line left for
+-- the renderer to fill, the fixed settings) and each frame's lines (data and plot).
+-- Returns the head's lines, the index of that line and the frames' texts.
 local function animation_script(P, geometry, route, ks, view, ext, delay, opts)
   local W, H = view.W, view.H
   local lm, rm, bm, tm = table.unpack(view.margins)
@@ -461,7 +508,9 @@ local function animation_script(P, geometry, route, ks, view, ext, delay, opts)
                                             P.k ~= 1 and string.format(" (vertical motion ×%g)", P.k) or "")
   local L = {}
   if ext == "gif" then
-    L[#L + 1] = string.format("set terminal gif animate delay %d loop 0 optimize size %d,%d noenhanced font 'sans,10'",
+    -- butt: thick lines drawn by gd's thickness, not a brush stamped pixel by pixel (a
+    -- quarter of the time; the ends are square, invisible at these widths)
+    L[#L + 1] = string.format("set terminal gif animate delay %d loop 0 optimize butt size %d,%d noenhanced font 'sans,10'",
                               delay, W, H)
   else
     L[#L + 1] = string.format("set terminal png size %d,%d noenhanced font 'sans,10'", W, H)
@@ -472,17 +521,45 @@ local function animation_script(P, geometry, route, ks, view, ext, delay, opts)
   L[#L + 1] = string.format("set lmargin at screen %.4f; set rmargin at screen %.4f; set bmargin at screen %.4f; set tmargin at screen %.4f",
                             lm, rm, bm, tm)
   L[#L + 1] = "set title " .. quote(title)
-  L[#L + 1] = "set xlabel 'distance along the road (m)'"
-  L[#L + 1] = "set ylabel " .. quote(P.k ~= 1 and string.format("height (m; motion ×%g)", P.k) or "height (m)")
+  L[#L + 1] = "set xlabel " .. quote(opts.xlabel or "distance along the road (m)")
+  L[#L + 1] = "set ylabel " .. quote(opts.ylabel or (P.k ~= 1 and string.format("height (m; motion ×%g)", P.k) or "height (m)"))
   L[#L + 1] = string.format("set yrange [%s:%s]", num(view.ylo), num(view.yhi))
   L[#L + 1] = "set grid lc rgb '#e0e0e0'"
   L[#L + 1] = "set style fill solid 1.0"
   L[#L + 1] = "unset key"
-  for _, k in ipairs(ks) do
-    frame_script(L, P, geometry, frame(P, geometry, k), view, route, opts)
+  local frames = {}
+  local road = road_rows(P, route, view, ks)
+  for i, k in ipairs(ks) do
+    local F = {}
+    frame_script(F, P, geometry, frame(P, geometry, k), view, route, road, opts)
+    frames[i] = table.concat(F, "\n")
   end
-  L[#L + 1] = "set output"
-  return L, output_line
+  return L, output_line, frames
+end
+
+-- Phase 6: gnuplot draws. A GIF of many frames is drawn in parts, one gnuplot a core
+-- (libgd's terminal spends ~15 ms a frame, the script's making ~3), each part a run of
+-- consecutive frames, joined by vehsim.gif. Returns the picture's bytes, or nil, message.
+local MIN_PART = 25 -- frames: below this a process's start-up (~30 ms) outweighs the gain
+local function render(L, output_line, frames, ext)
+  local function script(output, from, to)
+    L[output_line] = "set output " .. output
+    return table.concat(L, "\n") .. "\n" .. table.concat(frames, "\n", from, to) .. "\nset output\n"
+  end
+  -- (a script file, not a pipe: gnuplot reads a pipe in small pieces, 0.5 s of system
+  -- time for the 5 MB of a 6 s animation)
+  local n = math.max(1, ext == "gif" and math.min(simulation.workers(), #frames // MIN_PART) or 1)
+  local builds = {}
+  for p = 1, n do
+    local from, to = (p - 1) * #frames // n + 1, p * #frames // n
+    builds[p] = function(output) return script(output, from, to) end
+  end
+  local parts, why = G.render_all(builds)
+  if not parts then return nil, why end
+  if n == 1 then return parts[1] end
+  local ok, bytes = pcall(gif.join, parts)
+  if not ok then return nil, bytes end
+  return bytes
 end
 
 function M.animate(run, file, opts)
@@ -492,12 +569,11 @@ function M.animate(run, file, opts)
   local geometry = animation_geometry(P, opts)
   local ks, every, delay = frame_instants(P, ext, opts)
   local view = animation_view(P, geometry, route, ks, opts)
-  local L, output_line = animation_script(P, geometry, route, ks, view, ext, delay, opts)
-  local written, why = G.render(function(output)
-    L[output_line] = "set output " .. output
-    return table.concat(L, "\n") .. "\n"
-  end, file)
-  if not written then fail("%s", util.message(why)) end
+  local L, output_line, frames = animation_script(P, geometry, route, ks, view, ext, delay, opts)
+  local bytes, why = render(L, output_line, frames, ext)
+  if not bytes then fail("%s", util.message(why)) end
+  local written, err = interrupt.pcall(files.write_string, file, bytes)
+  if not written then fail("%s", util.message(err)) end
   return file, { frames = #ks, delay = delay, size = { view.W, view.H }, width = view.width,
                  from = P.time[ks[1]], to = P.time[ks[#ks]], every = every }
 end

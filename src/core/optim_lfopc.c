@@ -97,6 +97,48 @@
  *     39 instead of 81 (F equal to 0.04 %); on the HS problems (relative
  *     step) it is off, so their results are unchanged. options.noise > 0
  *     gives the level, < 0 switches the test off.
+ * 14. Constraint scaling (fix_scales): each constraint enters P as
+ *     μ·(s_j·c_j)² with s_j = 1/max(1, ‖∇c_j‖), fixed in each phase where
+ *     c_j first enters the penalty (an equality at the phase's start, an
+ *     inequality at its first violated point, where its term is still
+ *     about zero, so F stays one function along the trajectory). The
+ *     penalty valley's curvature across c_j = 0 is 2μ‖∇c_j‖², and LFOP's
+ *     stable Δt and the step along the valley shrink with it: in the
+ *     collection's units HS18 (x1·x2 ≥ 25, ‖∇c‖ ≈ 16 at x*), HS34 (≈ 10)
+ *     and HS100 (≈ 96) made the valleys 250 to 9 000 times narrower than
+ *     a unit-gradient constraint's, and all three ran phases 0 and 1 to
+ *     their 1 000 steps (they passed with max_steps 3 000–5 000). Scaled,
+ *     the three pass with default options; 41 of the 44 HS problems with
+ *     forward differences instead of 38, in 68 401 evaluations instead of
+ *     121 721. Only gradients above 1 are scaled (s ≤ 1): a constraint
+ *     with a small gradient keeps its weight, and the vehicle layer's
+ *     constraints, already scaled by their limits, change little (the
+ *     realistic seven-variable study: 408 simulations instead of 1 416, F
+ *     0.5 % higher). Dynamic-Q's subproblems are scaled already (‖∇c̃‖ ≈ 1).
+ * 15. A trial point stops a phase on the gradient test only when it is the
+ *     best point of the phase: with 14 the first step of HS24 landed on the
+ *     plateau x2 = 0, where f ∝ x2³ has no gradient, above the start.
+ * 16. Saddle escapes (saddle_probe; options.saddle escapes per phase,
+ *     default 2, 0 off): the gradient and step tests find a stationary
+ *     point of F, not a minimum. HS33's start (0, 0, 3) lies on the plane
+ *     x2 = 0 on which every x2-derivative vanishes, so the trajectory never
+ *     left it and ended at the KKT point (0, 0, 2), f = −4, where f falls
+ *     as x2²/4 along the sphere constraint. When phase 0 or 1 (F with f)
+ *     ends on one of those two tests, F is probed at x ± h·e_i, h =
+ *     max(10 εx, ΔX), in the box (≤ 2n evaluations, no gradients), and a
+ *     probe lower than F(x) by more than tol that is also lower than the
+ *     first-order model F(x) + ∇Fᵀd by more than tol (negative curvature,
+ *     not an unconverged point) restarts the phase from the lowest such
+ *     probe. tol: the restarts' relative gain 1e-10·max(1, |F|), or where F
+ *     is noisy (deviation 13's conditions) 4 × its noise measured in the
+ *     phase, and no probe at all while that is unmeasured, so noise is not
+ *     taken for a way down. Measured (forward differences): HS33 reaches
+ *     f* = −4.5858 (1 630 evaluations instead of 436), 42 of the 44 HS
+ *     problems instead of 41, 70 012 evaluations instead of 68 401 (the
+ *     other 43 problems +0.6 %, the probes alone; same results); the four
+ *     vehicle studies unchanged (their phases end on the noise test, or
+ *     before the noise is measured). Off in Dynamic-Q's subproblems
+ *     (optim_dynq.c).
  * Also: the velocity is scaled down so that no step exceeds δ even when Δt
  * was just magnified (the literal order limits before magnifying). */
 #include "optim_lfopc.h"
@@ -124,6 +166,8 @@
 #define NOISE_MIN 4        /* ... needed before the test is made               */
 #define NOISE_STEPS 3      /* accepted steps in a row below the noise: stop     */
 #define NOISE_SCALE 2      /* residuals only of steps <= 2 ΔX long             */
+#define SADDLE_STEP 10     /* ... probes at ±max(10 εx, ΔX) along each axis    */
+#define SADDLE_NOISE 4     /* ... a probe must gain 4 × the noise of F          */
 
 typedef enum { STOP_NONE, STOP_GRADIENT, STOP_STEP, STOP_NOISE, STOP_STEPS, STOP_LIMIT, STOP_USER } stop_kind;
 
@@ -153,7 +197,9 @@ typedef struct lfopc {
     int step;       /* counts on through the phases, as in lfopc.out      */
     int phase_steps;
     int noise_on;   /* deviation 13 applies (finite differences, ΔX > 0)  */
-    double noise;   /* the last noise estimate of F (deviation 13)        */
+    double noise;   /* the phase's last noise estimate of F (deviation 13) */
+    int escapes;    /* deviation 16: saddle escapes in this phase         */
+    double *sg, *sh; /* deviation 14: each constraint's scale (0: not yet) */
     vs_error *err;
     char limit_message[VS_ERROR_MSG_MAX];
 } lfopc;
@@ -170,21 +216,54 @@ static double weight(const lfopc *c, int j, double g)
     return (!c->o->literal && g > 0) ? c->mu : 0; /* deviation 6 */
 }
 
-/* F at pt and, into a, −∇F (pt must have gradients). */
+/* The square of a constraint's scale (deviation 14; 1 while not yet set). */
+static double scale2(double s)
+{
+    return s > 0 ? s * s : 1;
+}
+
+/* Deviation 14: a constraint's scale is fixed when it first enters the
+ * penalty in a phase (an equality at once, an inequality at its first
+ * violated point), from its gradient there: 1/max(1, ‖∇c‖), so that μ·(s·c)²
+ * measures the violation as a distance. Fixing it where the term is still
+ * (nearly) zero keeps F one function along the trajectory, as the energy
+ * test needs. */
+static void fix_scales(lfopc *c, const vs_optim_point *pt)
+{
+    if (c->o->literal)
+        return;
+    for (int j = 0; j < c->r; j++)
+        if (!(c->sh[j] > 0))
+            c->sh[j] = 1 / fmax(1.0, vs_vec_norm(pt->dh + (size_t)j * c->n, c->n));
+    for (int j = 0; j < c->mb; j++)
+        if (!(c->sg[j] > 0) && pt->g[j] > 0 && isfinite(pt->g[j]))
+            c->sg[j] = 1 / fmax(1.0, vs_vec_norm(pt->dg + (size_t)j * c->n, c->n));
+}
+
+/* A new phase: every scale is fixed afresh (deviation 14). */
+static void reset_scales(lfopc *c)
+{
+    for (int j = 0; j < c->r; j++)
+        c->sh[j] = 0;
+    for (int j = 0; j < c->mb; j++)
+        c->sg[j] = 0;
+}
+
+/* F at pt and, into a, −∇F (pt must then have gradients); a NULL: F only. */
 static double penalty(const lfopc *c, const vs_optim_point *pt, double *a)
 {
-    const int n = c->n;
+    const int n = a ? c->n : 0;
     double F = c->with_f ? pt->f : 0;
     for (int i = 0; i < n; i++)
         a[i] = c->with_f ? -pt->df[i] : 0;
     for (int j = 0; j < c->r; j++) {
-        double h = pt->h[j];
-        F += c->mu * h * h;
+        double h = pt->h[j], w = c->mu * scale2(c->sh[j]);
+        F += w * h * h;
         for (int i = 0; i < n; i++)
-            a[i] -= 2 * c->mu * h * pt->dh[(size_t)j * n + i];
+            a[i] -= 2 * w * h * pt->dh[(size_t)j * n + i];
     }
     for (int j = 0; j < c->mb; j++) {
-        double g = pt->g[j], w = weight(c, j, g);
+        double g = pt->g[j], w = weight(c, j, g) * scale2(c->sg[j]);
         if (w == 0 || !isfinite(g))
             continue;
         F += w * g * g;
@@ -194,14 +273,18 @@ static double penalty(const lfopc *c, const vs_optim_point *pt, double *a)
     return F;
 }
 
-/* Evaluate pt at x with gradients; a limit or a callback failure ends the
- * phase (STOP_LIMIT) or the run (returned status). */
-static vs_status evaluate(lfopc *c, const double *x, vs_optim_point *pt, stop_kind *stop)
+/* Evaluate pt at x, with gradients when `gradient`; a limit or a callback
+ * failure ends the phase (STOP_LIMIT) or the run (returned status). */
+static vs_status evaluate_at(lfopc *c, const double *x, int gradient, vs_optim_point *pt,
+                             stop_kind *stop)
 {
     vs_error e2;
-    vs_status st = vs_optim_eval_point(&c->ev, x, 1, pt, &e2);
-    if (st == VS_OK)
+    vs_status st = vs_optim_eval_point(&c->ev, x, gradient, pt, &e2);
+    if (st == VS_OK) {
+        if (gradient)
+            fix_scales(c, pt);
         return VS_OK;
+    }
     if (c->ev.limit_hit) {
         snprintf(c->limit_message, sizeof c->limit_message, "%s", e2.message);
         *stop = STOP_LIMIT;
@@ -210,6 +293,11 @@ static vs_status evaluate(lfopc *c, const double *x, vs_optim_point *pt, stop_ki
     if (c->err)
         *c->err = e2;
     return st;
+}
+
+static vs_status evaluate(lfopc *c, const double *x, vs_optim_point *pt, stop_kind *stop)
+{
+    return evaluate_at(c, x, 1, pt, stop);
 }
 
 /* Record a step in the history and tell the progress callback. */
@@ -370,9 +458,9 @@ static int noise_stop(lfopc *c, noise_meter *nm, const double *x, const double *
     if (sqrt(dd) <= NOISE_SCALE * c->p->fd_step)
         nm->r[nm->count++ % NOISE_WINDOW] = fabs(Fn - F + trap);
     double sigma = noise_level(c, nm);
-    c->noise = sigma;
     if (!(sigma > 0))
         return 0;
+    c->noise = sigma; /* the phase's latest estimate (deviation 16 reuses it) */
     nm->low = lin < sigma ? nm->low + 1 : 0;
     return nm->low >= NOISE_STEPS;
 }
@@ -516,7 +604,7 @@ static vs_status lfop_trial(lfopc *c, lfop_work *w, double eps_x, lfop_state *ls
     if (st != VS_OK || *stop != STOP_NONE)
         return st;
     double dx = vs_vec_dist(w->trial.x, w->xk, n);
-    if (ann <= c->o->eps_g)
+    if (ann <= c->o->eps_g && (literal || Fn <= ls->Fbest)) /* deviation 15 */
         *stop = STOP_GRADIENT;
     else if (dx < eps_x &&
              (ls->accepted_step || literal || ls->interferences >= STUCK_INTERFERENCES))
@@ -594,6 +682,90 @@ static vs_status lfop(lfopc *c, lfop_work *w, vs_optim_point *pt, double delta, 
     }
 }
 
+/* Deviation 16: a phase that ends on the gradient or the step test has
+ * found a stationary point of F, not necessarily a minimum. From a start on
+ * a symmetry plane of the problem (HS33: x0 = (0, 0, 3) on x2 = 0, where
+ * every x2-derivative vanishes) the trajectory never leaves the plane and
+ * ends at a saddle of F. So F is probed at x ± h·e_i (h = max(SADDLE_STEP
+ * εx, ΔX), held in the box; values only, 2n evaluations at most): a probe
+ * whose F is lower by more than tol, and lower by more than tol than the
+ * first-order model F(x) + ∇Fᵀd predicts (negative curvature along e_i,
+ * not merely an unconverged point), is a way down. The best one, evaluated
+ * with its gradient, is the new start (*found). Each probe is a step of
+ * the history without a gradient (grad_norm NaN; not counted against
+ * max_steps), since an evaluated point may become the answer. tol is the larger of the
+ * restarts' relative gain and SADDLE_NOISE × the phase's measured noise of
+ * F (deviation 13); where F is noisy but its noise not yet measured, no
+ * probe is made. */
+static vs_status saddle_probe(lfopc *c, lfop_work *w, vs_optim_point *pt, stop_kind *stop,
+                              int *found)
+{
+    const int n = c->n;
+    const double *lo = c->ev.lo, *hi = c->ev.hi;
+    double *a = w->anew, *xp = w->xnew, *xbest = w->vprev;
+    *found = 0;
+    double sigma = c->o->noise > 0 ? c->o->noise : c->noise;
+    if (c->noise_on && !(sigma > 0))
+        return VS_OK;
+    double F0 = penalty(c, pt, a); /* −∇F without the walls' reactions */
+    double tol = fmax(RESTART_GAIN * fmax(1.0, fabs(F0)), c->noise_on ? SADDLE_NOISE * sigma : 0);
+    double h = fmax(SADDLE_STEP * c->o->eps_x, c->p->fd_step), Fbest = F0;
+    for (int i = 0; i < n; i++)
+        for (int side = -1; side <= 1; side += 2) {
+            memcpy(xp, pt->x, (size_t)n * sizeof *xp);
+            xp[i] = fmin(fmax(xp[i] + side * h, lo[i]), hi[i]);
+            double d = xp[i] - pt->x[i];
+            if (fabs(d) < 0.5 * h) /* a wall: no room on this side */
+                continue;
+            vs_status st = evaluate_at(c, xp, 0, &w->trial, stop);
+            if (st != VS_OK || *stop != STOP_NONE)
+                return st;
+            double Fp = penalty(c, &w->trial, NULL);
+            c->step++; /* in the history (it may be the answer), no gradient */
+            if ((st = report(c, &w->trial, Fp, NAN, 0, stop)) != VS_OK || *stop != STOP_NONE)
+                return st;
+            if (Fp < F0 - tol && Fp - F0 + a[i] * d < -tol && Fp < Fbest) {
+                Fbest = Fp;
+                memcpy(xbest, xp, (size_t)n * sizeof *xbest);
+                *found = 1;
+            }
+        }
+    if (!*found)
+        return VS_OK;
+    vs_status st = evaluate(c, xbest, &w->trial, stop);
+    if (st != VS_OK || *stop != STOP_NONE)
+        return st;
+    c->step++;
+    c->phase_steps++;
+    vs_optim_point_copy(pt, &w->trial, &c->ev);
+    double F = force(c, pt, a);
+    return report(c, pt, F, vs_vec_norm(a, n), 0, stop);
+}
+
+/* LFOP with restarts, then deviation 16's escapes from saddles (phases 0
+ * and 1, where F includes f; not when literal). */
+static vs_status lfop_escaping(lfopc *c, lfop_work *w, vs_optim_point *pt, double delta,
+                               double eps_x, stop_kind *stop, int *restarts)
+{
+    vs_status st = lfop(c, w, pt, delta, eps_x, stop, restarts);
+    while (st == VS_OK && !c->o->literal && c->with_f && c->escapes < c->o->saddle &&
+           (*stop == STOP_GRADIENT || *stop == STOP_STEP)) {
+        stop_kind pstop = STOP_NONE;
+        int found = 0, more = 0;
+        st = saddle_probe(c, w, pt, &pstop, &found);
+        if (st != VS_OK || pstop != STOP_NONE) {
+            *stop = pstop != STOP_NONE ? pstop : *stop;
+            break;
+        }
+        if (!found)
+            break;
+        c->escapes++;
+        st = lfop(c, w, pt, delta, eps_x, stop, &more);
+        *restarts += more;
+    }
+    return st;
+}
+
 /* Report a phase's start point ("START OF PHASE", its step and gradient). */
 static vs_status phase_start(lfopc *c, const vs_optim_point *pt, stop_kind *stop)
 {
@@ -627,7 +799,11 @@ static void phase_summary(lfopc *c, const vs_optim_point *pt, double delta, long
     ph->max_violation = vs_optim_point_violation(&c->ev, pt);
     for (int j = 0; j < c->mb; j++)
         ph->active += c->active[j];
-    snprintf(ph->stop, sizeof ph->stop, "%s", stop_text(stop));
+    if (c->escapes > 0)
+        snprintf(ph->stop, sizeof ph->stop, "%s (%d saddle escape%s)", stop_text(stop),
+                 c->escapes, c->escapes > 1 ? "s" : "");
+    else
+        snprintf(ph->stop, sizeof ph->stop, "%s", stop_text(stop));
     free(a);
 }
 
@@ -738,9 +914,13 @@ static vs_status run_phase(lfopc *c, lfop_work *w, vs_optim_point *pt, double de
                            double eps_x, stop_kind *stop, int *restarts)
 {
     *stop = STOP_NONE;
+    reset_scales(c);
+    fix_scales(c, pt);
+    c->noise = 0;
+    c->escapes = 0;
     vs_status st = phase_start(c, pt, stop);
     if (st == VS_OK && *stop == STOP_NONE)
-        st = lfop(c, w, pt, delta, eps_x, stop, restarts);
+        st = lfop_escaping(c, w, pt, delta, eps_x, stop, restarts);
     return st;
 }
 
@@ -857,11 +1037,13 @@ vs_status vs_optim_lfopc(const vs_optim_problem *p, const double *x0, const vs_o
         return st;
     c.mb = c.ev.mb;
     c.active = calloc((size_t)(c.mb ? c.mb : 1), sizeof *c.active);
+    c.sg = calloc((size_t)(c.mb ? c.mb : 1), sizeof *c.sg);
+    c.sh = calloc((size_t)(c.r ? c.r : 1), sizeof *c.sh);
     lfop_work w;
     vs_optim_point pt;
     memset(&pt, 0, sizeof pt);
     int have_work = 0;
-    if (!c.active) {
+    if (!c.active || !c.sg || !c.sh) {
         st = vs_error_set(err, VS_ERR_MEMORY, "lfopc: out of memory");
         goto out;
     }
@@ -895,6 +1077,8 @@ out:
         work_free(&w);
     vs_optim_point_free(&pt);
     free(c.active);
+    free(c.sg);
+    free(c.sh);
     vs_optim_eval_free(&c.ev);
     return st;
 }

@@ -2,7 +2,7 @@
 -- axle values, and derives a channel when it is first asked for. Every
 -- channel of 2-, 3- and 4-axle runs, point follower and sector tyre, must be
 -- bit for bit what main recorded before the change (lazy_channels_reference.lua,
--- recorded from main f620ee5 by lazy_channels_record.lua), whatever order
+-- recorded from main 6424583, simd merged, by lazy_channels_record.lua), whatever order
 -- the channels are asked in, and asking again gives the same numbers.
 package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
