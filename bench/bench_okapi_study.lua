@@ -12,6 +12,8 @@ local dir = os.tmpname()
 os.remove(dir)
 local q = function(s) return "'" .. s:gsub("'", "'\\''") .. "'" end
 local exe, script = arg[-1] or "vehsim", vs.data_dir .. "/scripts/okapi_case_study.lua"
+-- the study runs in a scratch folder: a relative program path (build/vehsim) is made absolute
+if exe:find "/" and not exe:find "^/" then exe = (os.getenv "PWD" or ".") .. "/" .. exe end
 -- user and system CPU of the child from the shell's `times` (the study runs on every core)
 local cmd = string.format("mkdir -p %s && cd %s && %s %s %s %s > okapi.txt 2>okapi.err; echo rc=$?; times",
                           q(dir), q(dir), q(exe), q(script), table.concat(parts, " "), q(method))
