@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # bench/bench_mpi.sh — studies on several MPI ranks (issue 16): figures, never pass/fail.
 #
-#  1. a 64-point sweep (the demo 4x4, Belgian paving at 30 km/h, 8 x 8 dampers) as one
+#  1. a 64-point sweep (the demo 4x4, Belgian paving at 10 km/h, 8 x 8 dampers) as one
 #     process (1 and 2 threads) and on 1, 2 and 4 ranks of 1 thread each; wall time,
 #     speed-up against one process on one thread, and efficiency against the cores the
 #     ranks can have (min(ranks, cores)): on a 2-core machine 4 ranks cannot beat 2
@@ -33,7 +33,7 @@ sweep() { # sweep COMMAND... -> "seconds points bytes_out bytes_in points_sent c
   awk -v cpu="$(awk '{ print $1 + $2 }' "$tmp/cpu")" '/^sweep/ { print $2, $3, $4, $5, $6, cpu, $7 }' "$tmp/sweep.out"
 }
 
-echo "== 64-point sweep, demo 4x4 on Belgian paving 30 km/h ($cores cores; $(uptime | sed 's/.*load/load/'))"
+echo "== 64-point sweep, demo 4x4 on Belgian paving 10 km/h ($cores cores; $(uptime | sed 's/.*load/load/'))"
 printf "%-34s %8s %9s %11s %8s  %s\n" "configuration" "wall s" "speed-up" "efficiency" "CPU s" "points by rank"
 read -r t1 n _ _ _ c1 by <<<"$(VEHSIM_WORKERS=1 sweep "$VEHSIM")"
 row() { # row LABEL SECONDS USABLE_CORES CPU_SECONDS POINTS_BY_RANK

@@ -1,6 +1,6 @@
 -- bench/lib/mpi_bench.lua — the parts bench/bench_mpi.sh runs (on 1..N ranks):
---   vehsim mpi_bench.lua sweep OUT      the demo 4x4 over the Belgian paving at 30 km/h,
---                                       an 8 x 8 damping grid (+ the baseline: 65 points);
+--   vehsim mpi_bench.lua sweep OUT      the demo 4x4 over the Belgian paving at 10 km/h (a run three
+--                                       times as long as at 30), an 8 x 8 damping grid (+ the baseline: 65 points);
 --                                       prints "sweep SECONDS POINTS BYTES_OUT BYTES_IN"
 --   vehsim mpi_bench.lua startup        the same without the sweep (what a rank costs to start)
 --   vehsim mpi_bench.lua pingpong N     ranks 0 and 1: N round trips of a study's point
@@ -25,7 +25,7 @@ if what == "sweep" or what == "startup" then
   s.points, s.bytes_out, s.bytes_in, s.by_rank = 0, 0, 0, {} -- the timed sweep's alone
   local t0 = vs.wall_clock()
   local r = vs.sweep { vehicle = v, output = arg[2], progress = false,
-    scenarios = { { route = "belgian_paving", speed = 30 } },
+    scenarios = { { route = "belgian_paving", speed = 10 } },
     objective = function(runs) return runs[1]:vdv4h "cg" end,
     variables = { { links = { "axle*.damper.c1", "axle*.damper.c2", "axle*.damper.c3" }, from = 0.4, to = 2.5,
                     count = 8, name = "compression" },
