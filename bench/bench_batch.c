@@ -5,8 +5,18 @@
  * batches of 1, 3, 4, 8 and 16 design points against the same jobs one at a
  * time (vs_simulate). Point follower, ISO 8608 class D road at 30 km/h,
  * dt = 1 ms. Thread CPU time, best of several; figures only, never a
- * pass/fail. Measure ratios: the machine may be shared. */
+ * pass/fail. Measure ratios: the machine may be shared.
+ *
+ *   bench_batch            the tables
+ *   bench_batch line       one line (2 axles): the bare step (scalar, 4 and 8
+ *                          lanes, CPU ns per simulation-step) and whole
+ *                          simulations per core-second one at a time and in
+ *                          batches of 4 and 8, for alternating old and new
+ *                          binaries
+ *   bench_batch sims N K   only K batches of N simulations (for perf record) */
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "batch.h"
@@ -107,11 +117,55 @@ static double sims_per_second(const vs_route *road, int size, int batched)
     return size / best;
 }
 
-int main(void)
+/* `sims N K`: K batched runs of N jobs, nothing else (a profile of the batch path). */
+static int profile_sims(const vs_route *road, int size, int times)
+{
+    vs_vehicle v[16];
+    vs_sim_job jobs[16];
+    vs_sim_result res[16];
+    for (int k = 0; k < size; k++) {
+        v[k] = design_point(2, k);
+        jobs[k].vehicle = &v[k];
+        jobs[k].route = road;
+        vs_sim_options_default(&jobs[k].options);
+        jobs[k].options.t_end = 10;
+    }
+    vs_pool *pool = vs_pool_new(1);
+    vs_error err;
+    double t0 = cpu_now();
+    for (int rep = 0; rep < times; rep++) {
+        if (vs_simulate_many(jobs, size, pool, res, &err) != VS_OK) {
+            fprintf(stderr, "%s\n", err.message);
+            return 1;
+        }
+        vs_sim_results_free(res, size);
+    }
+    printf("%d x %d simulations: %.1f per core-second\n", times, size,
+           size * times / (cpu_now() - t0));
+    vs_pool_free(pool);
+    return 0;
+}
+
+int main(int argc, char **argv)
 {
     vs_route *road = bench_road();
     if (!road)
         return 1;
+    if (argc >= 2 && strcmp(argv[1], "sims") == 0) {
+        int size = argc > 2 ? atoi(argv[2]) : 8, times = argc > 3 ? atoi(argv[3]) : 50;
+        int rc = size >= 1 && size <= 16 && times >= 1 ? profile_sims(road, size, times) : 2;
+        vs_route_free(road);
+        return rc;
+    }
+    if (argc >= 2 && strcmp(argv[1], "line") == 0) {
+        double one = sims_per_second(road, 4, 0);
+        printf("step ns: scalar %.1f, 4 lanes %.1f, 8 lanes %.1f; sims/core-s: one %.1f, "
+               "batch 4 %.1f, batch 8 %.1f\n",
+               step_ns(road, 2, 0), step_ns(road, 2, 4), step_ns(road, 2, 8), one,
+               sims_per_second(road, 4, 1), sims_per_second(road, 8, 1));
+        vs_route_free(road);
+        return 0;
+    }
     printf("lock-step lanes with %s; CPU ns per simulation-step (RK4, 4 evaluations)\n",
            vs_lanes_isa());
     printf("%-6s %10s %12s %12s %10s %10s\n", "axles", "scalar", "4 lanes", "8 lanes",
