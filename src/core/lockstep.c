@@ -30,7 +30,7 @@ typedef struct {
     vs_sim_result *res[VS_LANES];
     int alive[VS_LANES];      /* still running (pad lanes never are)     */
     vs_lanes lanes;
-    double y[2 * VS_MAX_DOF][VS_LANES], last[2 * VS_MAX_DOF][VS_LANES];
+    VS_LANE_ALIGN double y[2 * VS_MAX_DOF][VS_LANES], last[2 * VS_MAX_DOF][VS_LANES];
     double k1[VS_MAX_DOF][VS_LANES];
     int bad[VS_LANES];
     int n;                    /* lanes with a run                        */
@@ -144,7 +144,7 @@ static void integrate(group *g)
 
 void vs_lockstep_run(const vs_sim_job *jobs, const int *idx, int n, vs_sim_result *results)
 {
-    group *g = malloc(sizeof *g);
+    group *g = aligned_alloc(_Alignof(group), sizeof(group)); /* as its lane arrays */
     if (!g) { /* no room for the lanes: one at a time */
         for (int m = 0; m < n; m++) {
             vs_sim_result *r = &results[idx[m]];

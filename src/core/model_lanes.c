@@ -151,7 +151,7 @@ static void lane_road_find(vs_lanes *L, int i, int l, double x)
 
 /* Per-axle values the wheel equations need after the body's accelerations. */
 typedef struct {
-    double fe[VS_LANES], fw[VS_LANES], s_rel[VS_LANES], c_rel[VS_LANES], cb[VS_LANES];
+    VS_LANE_ALIGN double fe[VS_LANES], fw[VS_LANES], s_rel[VS_LANES], c_rel[VS_LANES], cb[VS_LANES];
 } axle_out;
 
 /* q̈ of every lane at time t from state y (model_eval of model.c, lane-wise);
@@ -166,8 +166,8 @@ static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict 
     const int n = L->n_dof, thesis = L->thesis;
     const double speed = L->speed;
     const double *q0 = y[0], *q1 = y[1], *qd0 = y[n], *qd1 = y[n + 1];
-    double st[VS_LANES], ct[VS_LANES], cy[VS_LANES], cx[VS_LANES];
-    double bf[VS_LANES], bm[VS_LANES];
+    VS_LANE_ALIGN double st[VS_LANES], ct[VS_LANES], cy[VS_LANES], cx[VS_LANES];
+    VS_LANE_ALIGN double bf[VS_LANES], bm[VS_LANES];
     axle_out ax[VS_MAX_AXLES];
     LANE_LOOP for (int l = 0; l < W; l++) {
         vs_kernel_sincos_poly(q1[l], &st[l], &ct[l]);
@@ -187,7 +187,7 @@ static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict 
         vs_lane_axle *restrict a = &L->axle[i];
         axle_out *restrict o = &ax[i];
         const double *qi = y[2 + i], *qdi = y[n + 2 + i];
-        double wy[VS_LANES], sb[VS_LANES], xb[VS_LANES], defl[VS_LANES],
+        VS_LANE_ALIGN double wy[VS_LANES], sb[VS_LANES], xb[VS_LANES], defl[VS_LANES],
             rate[VS_LANES], wx[VS_LANES], wvx[VS_LANES];
         LANE_LOOP for (int l = 0; l < W; l++) {
             vs_kernel_arm k;
@@ -267,7 +267,7 @@ static inline __attribute__((always_inline)) void lanes_derivative(
     double (*restrict dy)[VS_LANES], int *restrict bad)
 {
     const int n = L->n_dof;
-    double stage_bad[VS_LANES];
+    VS_LANE_ALIGN double stage_bad[VS_LANES];
     lanes_eval(L, W, t, y, dy + n, stage_bad);
     for (int j = 0; j < n; j++)
         LANE_LOOP for (int l = 0; l < W; l++)
@@ -284,7 +284,7 @@ static inline __attribute__((always_inline)) void lanes_rk4(vs_lanes *restrict L
                                                             int *restrict bad)
 {
     const int n = L->n_dof, n2 = 2 * n;
-    double k1[2 * VS_MAX_DOF][VS_LANES], k2[2 * VS_MAX_DOF][VS_LANES],
+    VS_LANE_ALIGN double k1[2 * VS_MAX_DOF][VS_LANES], k2[2 * VS_MAX_DOF][VS_LANES],
         k3[2 * VS_MAX_DOF][VS_LANES], k4[2 * VS_MAX_DOF][VS_LANES], mid[2 * VS_MAX_DOF][VS_LANES];
     LANE_LOOP for (int l = 0; l < W; l++)
         bad[l] = 0;

@@ -17,16 +17,21 @@
 
 #define VS_LANES 8
 
+/* Each lane array on its own 64-byte line (one AVX-512 vector, two AVX2):
+ * vector loads never straddle two cache lines. Every array is a multiple
+ * of 64 bytes, so aligning the first of a struct aligns them all. */
+#define VS_LANE_ALIGN _Alignas(64)
+
 /* A characteristic per lane: the inner abscissas x2..x5 (x[1..4]), the six
  * slopes and the break-point forces (charac.h). */
 typedef struct vs_lane_charac {
-    double x[4][VS_LANES];
+    VS_LANE_ALIGN double x[4][VS_LANES];
     double c[6][VS_LANES];
     double f2[VS_LANES], f3[VS_LANES], f4[VS_LANES], f5[VS_LANES];
 } vs_lane_charac;
 
 typedef struct vs_lane_axle {
-    double radius[VS_LANES], initial[VS_LANES];   /* tyre r and δ^t         */
+    VS_LANE_ALIGN double radius[VS_LANES], initial[VS_LANES]; /* tyre r and δ^t      */
     double inv_t[VS_LANES], t_arm[VS_LANES];      /* 1/t_i, t_i              */
     double px[VS_LANES], py[VS_LANES];            /* pivot, body frame       */
     double sign[VS_LANES], arm_e[VS_LANES];       /* vs_model's arm_sign, e  */
@@ -44,13 +49,14 @@ typedef struct vs_lanes {
     int n_axles, n_dof, thesis;
     const vs_route *route;
     double speed;
-    double cg_h[VS_LANES], cg_x[VS_LANES], inv_mass[VS_LANES], inv_inertia[VS_LANES];
+    VS_LANE_ALIGN double cg_h[VS_LANES], cg_x[VS_LANES], inv_mass[VS_LANES], inv_inertia[VS_LANES];
     vs_lane_axle axle[VS_MAX_AXLES];
     vs_route_cursor cursor[VS_MAX_AXLES][VS_LANES];
     /* each wheel's road piece (vs_route_piece) while x stays in [lo, hi):
      * coefficients, origin, and level (1: off the profile, t = 0) */
     struct vs_lane_road {
-        double lo[VS_LANES], hi[VS_LANES], c[4][VS_LANES], origin[VS_LANES], level[VS_LANES];
+        VS_LANE_ALIGN double lo[VS_LANES], hi[VS_LANES], c[4][VS_LANES], origin[VS_LANES],
+            level[VS_LANES];
     } road[VS_MAX_AXLES];
 } vs_lanes;
 
