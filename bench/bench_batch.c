@@ -176,7 +176,7 @@ int main(int argc, char **argv)
         printf("%-6d %10.1f %12.1f %12.1f %10.2f %10.2f\n", axles, s, l4, l8, s / l4, s / l8);
     }
     printf("\nper instruction set (2 axles): CPU ns per simulation-step\n");
-    const char *isas[] = {"avx512f", "avx2", "default"};
+    const char *isas[] = {"avx512", "avx2", "default"};
     for (int k = 0; k < 3; k++)
         if (vs_lanes_use_isa(isas[k]))
             printf("%-8s 4 lanes %6.1f   8 lanes %6.1f\n", isas[k], step_ns(road, 2, 4),

@@ -330,7 +330,10 @@ static inline __attribute__((always_inline)) void lanes_rk4(vs_lanes *restrict L
 LANES_STEPS(default, )
 #if LANES_X86
 LANES_STEPS(avx2, __attribute__((target("avx2"))))
-LANES_STEPS(avx512f, __attribute__((target("avx512f"))))
+/* AVX-512 with VL and DQ: the 4-lane step in 256-bit vectors with mask
+ * registers and 32 vector registers (with AVX-512F alone, AVX2's code:
+ * 136 -> 106 CPU ns per simulation-step, 2 axles) */
+LANES_STEPS(avx512, __attribute__((target("avx512f,avx512vl,avx512dq"))))
 #endif
 
 typedef void lanes_step(vs_lanes *, double, double, double (*)[VS_LANES], const double (*)[VS_LANES],
@@ -340,7 +343,7 @@ static const struct {
     lanes_step *step4, *step8;
 } isas[] = {
 #if LANES_X86
-    {"avx512f", step4_avx512f, step8_avx512f},
+    {"avx512", step4_avx512, step8_avx512},
     {"avx2", step4_avx2, step8_avx2},
 #endif
     {"default", step4_default, step8_default},
@@ -353,8 +356,9 @@ static int isa_cap = 0;
 static int isa_available(int k)
 {
 #if LANES_X86
-    if (strcmp(isas[k].name, "avx512f") == 0)
-        return __builtin_cpu_supports("avx512f");
+    if (strcmp(isas[k].name, "avx512") == 0)
+        return __builtin_cpu_supports("avx512f") && __builtin_cpu_supports("avx512vl") &&
+               __builtin_cpu_supports("avx512dq");
     if (strcmp(isas[k].name, "avx2") == 0)
         return __builtin_cpu_supports("avx2");
 #endif

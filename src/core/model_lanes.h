@@ -82,8 +82,9 @@ void vs_lanes_set(vs_lanes *L, int l, const vs_model *m);
 void vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
                        const double (*k1)[VS_LANES], int *bad);
 
-/* The instruction set the lane loops run with here ("avx512f", "avx2" or
- * "default": SSE2 on x86-64, the compiler's baseline elsewhere), for reports. */
+/* The instruction set the lane loops run with here ("avx512": AVX-512 F, VL
+ * and DQ; "avx2"; or "default": SSE2 on x86-64, the compiler's baseline
+ * elsewhere), for reports. */
 const char *vs_lanes_isa(void);
 
 /* Run the lanes with instruction set `name` at most (tests compare every one

@@ -224,7 +224,7 @@ static void test_lockstep_direct(void)
 int main(void)
 {
     /* every instruction set this processor has: the same runs from each */
-    const char *isas[] = {"avx512f", "avx2", "default"};
+    const char *isas[] = {"avx512", "avx2", "default"};
     int tried = 0;
     for (int k = 0; k < 3; k++) {
         if (!vs_lanes_use_isa(isas[k]))
