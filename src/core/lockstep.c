@@ -26,28 +26,26 @@ int vs_lockstep_compatible(const vs_sim_job *a, const vs_sim_job *b)
 }
 
 typedef struct {
+    VS_LANE_ALIGN double y[2 * VS_MAX_DOF][VS_LANES], last[2 * VS_MAX_DOF][VS_LANES];
+    double k1[VS_MAX_DOF][VS_LANES];
+    vs_lanes lanes;
     vs_sim_run run[VS_LANES]; /* lane l's run                              */
     vs_sim_result *res[VS_LANES];
     int alive[VS_LANES];      /* still running (pad lanes never are)     */
-    vs_lanes lanes;
-    VS_LANE_ALIGN double y[2 * VS_MAX_DOF][VS_LANES], last[2 * VS_MAX_DOF][VS_LANES];
-    double k1[VS_MAX_DOF][VS_LANES];
     int bad[VS_LANES];
     int n;                    /* lanes with a run                        */
+    int n_alive;
+    /* the steps taken by every running lane (their runs' step is brought
+     * up to it where run.c reads it: output instants, checks, the end) */
+    size_t step;
 } group;
 
 static void lane_finish(group *g, int l, vs_status status)
 {
+    g->run[l].step = g->step;
     g->res[l]->status = vs_sim_finish(&g->run[l], status, &g->res[l]->run);
     g->alive[l] = 0;
-}
-
-static int any_alive(const group *g)
-{
-    for (int l = 0; l < g->n; l++)
-        if (g->alive[l])
-            return 1;
-    return 0;
+    g->n_alive--;
 }
 
 /* The lanes' states from the runs (pad lanes repeat lane 0), and each run's
@@ -66,36 +64,75 @@ static void load_states(group *g)
     }
 }
 
-/* After a lock-step step: the lanes whose step failed or whose state is not
- * finite go through vs_sim_step_done with exactly the scalar step's state
- * (its last good state when a stage failed: the scalar step returns before
- * changing y); the others count the step. */
-static void check_step(group *g)
+/* Output instant k of every running lane: its state and road cursors (the
+ * lanes' own, so that the evaluation there finds its road interval at
+ * once; the interval found does not depend on the cursor) to its run, then
+ * run.c's output phase. */
+static void output(group *g, size_t k)
 {
     const int n2 = 2 * g->run[0].m.n_dof;
-    double finite[VS_LANES]; /* doubles and selects: one vector loop */
-    for (int l = 0; l < VS_LANES; l++)
-        finite[l] = 1.0;
-    for (int j = 0; j < n2; j++)
-        for (int l = 0; l < VS_LANES; l++)
-            finite[l] = fabs(g->y[j][l]) <= DBL_MAX ? finite[l] : 0.0;
     for (int l = 0; l < g->n; l++) {
         if (!g->alive[l])
             continue;
         vs_sim_run *s = &g->run[l];
-        if (!g->bad[l] && finite[l] != 0.0) {
-            s->step++;
-            continue;
-        }
-        double last_good[2 * VS_MAX_DOF];
-        for (int j = 0; j < n2; j++) {
-            last_good[j] = g->last[j][l];
-            s->y[j] = g->bad[l] ? g->last[j][l] : g->y[j][l];
-            g->y[j][l] = g->last[j][l]; /* the lane computes on, unseen, from here */
-        }
-        vs_status st = vs_sim_step_done(s, last_good, g->bad[l], &g->res[l]->err);
-        lane_finish(g, l, st);
+        s->step = g->step;
+        for (int j = 0; j < n2; j++)
+            s->y[j] = g->y[j][l];
+        for (int i = 0; i < s->m.n_axles; i++)
+            s->m.cursor[i] = g->lanes.cursor[i][l];
+        vs_status st = vs_sim_output(s, k, &g->res[l]->err);
+        if (st != VS_OK)
+            lane_finish(g, l, st);
     }
+}
+
+/* After a lock-step step: the lanes whose step failed or whose state is not
+ * finite go through vs_sim_step_done with exactly the scalar step's state
+ * (its last good state when a stage failed: the scalar step returns before
+ * changing y); the others count the step. One vector test for all lanes
+ * first: nothing per lane while all is well. */
+static void check_step(group *g)
+{
+    const int n2 = 2 * g->run[0].m.n_dof;
+    VS_LANE_ALIGN double finite[VS_LANES]; /* doubles and selects: one vector loop */
+    double trouble = 0.0;
+    for (int l = 0; l < VS_LANES; l++)
+        finite[l] = g->bad[l] ? 0.0 : 1.0;
+    for (int j = 0; j < n2; j++)
+        for (int l = 0; l < VS_LANES; l++)
+            finite[l] = fabs(g->y[j][l]) <= DBL_MAX ? finite[l] : 0.0;
+    for (int l = 0; l < g->n; l++)
+        trouble += g->alive[l] && finite[l] == 0.0 ? 1.0 : 0.0;
+    if (trouble > 0.0)
+        for (int l = 0; l < g->n; l++) {
+            if (!g->alive[l] || finite[l] != 0.0)
+                continue;
+            vs_sim_run *s = &g->run[l];
+            double last_good[2 * VS_MAX_DOF];
+            for (int j = 0; j < n2; j++) {
+                last_good[j] = g->last[j][l];
+                s->y[j] = g->bad[l] ? g->last[j][l] : g->y[j][l];
+                g->y[j][l] = g->last[j][l]; /* the lane computes on, unseen, from here */
+            }
+            s->step = g->step;
+            lane_finish(g, l, vs_sim_step_done(s, last_good, g->bad[l], &g->res[l]->err));
+        }
+    g->step++;
+}
+
+/* Before the step from g->step: run.c's stop-request check, whose test
+ * (every 1024 steps) is made here once for all lanes. */
+static void interrupt_check(group *g)
+{
+    if ((g->step & 1023) != 0)
+        return;
+    for (int l = 0; l < g->n; l++)
+        if (g->alive[l]) {
+            g->run[l].step = g->step;
+            vs_status st = vs_sim_interrupt_check(&g->run[l], &g->res[l]->err);
+            if (st != VS_OK)
+                lane_finish(g, l, st);
+        }
 }
 
 /* The integration loop of vs_simulate, for all lanes at once. */
@@ -104,38 +141,23 @@ static void integrate(group *g)
     const size_t n_out = g->run[0].n_out;
     const int per_output = g->run[0].per_output, n2 = 2 * g->run[0].m.n_dof;
     const double dt = g->run[0].opt->dt;
-    for (size_t k = 0; k < n_out && any_alive(g); k++) {
-        for (int l = 0; l < g->n; l++)
-            if (g->alive[l]) {
-                vs_status st = vs_sim_output(&g->run[l], k, &g->res[l]->err);
-                if (st != VS_OK)
-                    lane_finish(g, l, st);
-            }
-        if (k + 1 >= n_out || !any_alive(g))
+    for (int l = 0; l < g->n; l++)
+        for (int j = 0; j < n2; j++)
+            g->y[j][l] = g->run[l].y[j];
+    for (size_t k = 0; k < n_out && g->n_alive > 0; k++) {
+        output(g, k);
+        if (k + 1 >= n_out || g->n_alive == 0)
             break;
         load_states(g);
         for (int sub = 0; sub < per_output; sub++) {
-            for (int l = 0; l < g->n; l++)
-                if (g->alive[l]) {
-                    vs_status st = vs_sim_interrupt_check(&g->run[l], &g->res[l]->err);
-                    if (st != VS_OK)
-                        lane_finish(g, l, st);
-                }
-            if (!any_alive(g))
+            interrupt_check(g);
+            if (g->n_alive == 0)
                 return;
-            size_t step = 0;
-            for (int l = 0; l < g->n; l++)
-                if (g->alive[l])
-                    step = g->run[l].step; /* the same in every running lane */
             memcpy(g->last, g->y, (size_t)n2 * sizeof g->y[0]);
-            vs_lanes_rk4_step(&g->lanes, (double)step * dt, dt, g->y,
+            vs_lanes_rk4_step(&g->lanes, (double)g->step * dt, dt, g->y,
                               sub == 0 ? (const double (*)[VS_LANES])g->k1 : NULL, g->bad);
             check_step(g);
         }
-        for (int l = 0; l < g->n; l++)
-            if (g->alive[l])
-                for (int j = 0; j < n2; j++)
-                    g->run[l].y[j] = g->y[j][l];
     }
     for (int l = 0; l < g->n; l++)
         if (g->alive[l])
@@ -154,6 +176,7 @@ void vs_lockstep_run(const vs_sim_job *jobs, const int *idx, int n, vs_sim_resul
         return;
     }
     g->n = 0;
+    g->step = 0;
     for (int m = 0; m < n; m++) {
         const vs_sim_job *j = &jobs[idx[m]];
         vs_sim_result *r = &results[idx[m]];
@@ -167,6 +190,7 @@ void vs_lockstep_run(const vs_sim_job *jobs, const int *idx, int n, vs_sim_resul
         g->alive[g->n] = 1;
         g->n++;
     }
+    g->n_alive = g->n;
     if (g->n > 0) {
         const vs_model *models[VS_LANES];
         for (int l = 0; l < g->n; l++)

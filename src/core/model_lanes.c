@@ -88,6 +88,8 @@ void vs_lanes_set(vs_lanes *L, int l, const vs_model *m)
     }
 }
 
+static int isa_index(void);
+
 void vs_lanes_init(vs_lanes *L, const vs_model *const *models, int n)
 {
     memset(L, 0, sizeof *L);
@@ -98,6 +100,7 @@ void vs_lanes_init(vs_lanes *L, const vs_model *const *models, int n)
     L->thesis = models[0]->wheel_equation == VS_WHEEL_THESIS;
     L->route = models[0]->route;
     L->speed = models[0]->speed;
+    L->isa = isa_index(); /* once: not a look-up per step */
     for (int l = 0; l < VS_LANES; l++)
         vs_lanes_set(L, l, models[l < n ? l : 0]);
 }
@@ -386,8 +389,7 @@ int vs_lanes_use_isa(const char *name)
 void vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
                        const double (*k1)[VS_LANES], int *bad)
 {
-    int k = isa_index();
-    (L->width == 4 ? isas[k].step4 : isas[k].step8)(L, t, dt, y, k1, bad);
+    (L->width == 4 ? isas[L->isa].step4 : isas[L->isa].step8)(L, t, dt, y, k1, bad);
 }
 
 const char *vs_lanes_isa(void)

@@ -47,6 +47,7 @@ typedef struct vs_lanes {
     int n_lanes;  /* lanes holding a model; the others repeat lane 0 */
     int width;    /* 4 or 8: the lane loops' length                   */
     int n_axles, n_dof, thesis;
+    int isa;      /* the instruction set's copy of the step, chosen at init */
     const vs_route *route;
     double speed;
     VS_LANE_ALIGN double cg_h[VS_LANES], cg_x[VS_LANES], inv_mass[VS_LANES], inv_inertia[VS_LANES];
