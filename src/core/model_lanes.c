@@ -46,6 +46,8 @@ static void charac_set(vs_lane_charac *lc, int l, const vs_charac *ch)
     lc->f3[l] = ch->f3;
     lc->f4[l] = ch->f4;
     lc->f5[l] = ch->f5;
+    lc->piece.lo[l] = INFINITY; /* no piece yet: the first evaluation finds it */
+    lc->piece.hi[l] = -INFINITY;
 }
 
 void vs_lanes_set(vs_lanes *L, int l, const vs_model *m)
@@ -105,21 +107,49 @@ void vs_lanes_init(vs_lanes *L, const vs_model *const *models, int n)
         vs_lanes_set(L, l, models[l < n ? l : 0]);
 }
 
-/* vs_charac_eval of lane l's characteristic, as selects: the same piece and
- * the same operations (the inner pieces c·x, the others F + c·(x − X)),
- * every piece computed and one chosen by comparisons of doubles only (which
- * the vectoriser turns into masks; int flags would not mix with them). */
+/* vs_charac_eval of lane l's characteristic at x, from the piece cached for
+ * the lane (lane_piece_find): F0 + c·(x − X0), the scalar code's operations
+ * on the same piece. The inner pieces, c·x there, are cached with X0 = +0
+ * and F0 = −0: x − (+0) = x and −0 + v = v exactly for every double
+ * (signed zeros and NaN included), so they give c·x to the bit. */
 static inline __attribute__((always_inline)) double lane_charac(const vs_lane_charac *ch, int l,
                                                                 double x)
 {
+    return ch->piece.f0[l] + ch->piece.slope[l] * (x - ch->piece.x0[l]);
+}
+
+/* Is x outside lane l's cached piece? 1.0 or 0.0 (doubles: vector selects). */
+static inline __attribute__((always_inline)) double lane_piece_missed(const vs_lane_charac *ch,
+                                                                      int l, double x)
+{
+    return ch->piece.lo[l] <= x && x < ch->piece.hi[l] ? 0.0 : 1.0;
+}
+
+/* Lane l's piece of its characteristic at x, as vs_charac_eval chooses it
+ * (x < 0 compression: x ≥ x3, x ≥ x2, else; x ≥ 0 or NaN: x < x4, x < x5,
+ * else), and the range over which it holds; selects of doubles only, so that
+ * the lane loop calling it vectorises. A lane whose x has not moved off its
+ * piece gets the same piece again. */
+static inline __attribute__((always_inline)) void lane_piece_find(vs_lane_charac *ch, int l,
+                                                                 double x)
+{
     const double x1 = ch->x[0][l], x2 = ch->x[1][l], x3 = ch->x[2][l], x4 = ch->x[3][l];
-    const double r2 = ch->c[2][l] * x, r1 = ch->f3[l] + ch->c[1][l] * (x - x2),
-                 r0 = ch->f2[l] + ch->c[0][l] * (x - x1);
-    const double r3 = ch->c[3][l] * x, r4 = ch->f4[l] + ch->c[4][l] * (x - x3),
-                 r5 = ch->f5[l] + ch->c[5][l] * (x - x4);
-    const double neg = x >= x2 ? r2 : x >= x1 ? r1 : r0;
-    const double pos = x < x3 ? r3 : x < x4 ? r4 : r5;
-    return x < 0.0 ? neg : pos;
+    const int n2 = x >= x2, n1 = x >= x1, p3 = x < x3, p4 = x < x4, neg = x < 0.0;
+    const double ns = n2 ? ch->c[2][l] : n1 ? ch->c[1][l] : ch->c[0][l];
+    const double nx = n2 ? 0.0 : n1 ? x2 : x1;
+    const double nf = n2 ? -0.0 : n1 ? ch->f3[l] : ch->f2[l];
+    const double nlo = n2 ? x2 : n1 ? x1 : -INFINITY;
+    const double nhi = n2 ? 0.0 : n1 ? x2 : x1;
+    const double ps = p3 ? ch->c[3][l] : p4 ? ch->c[4][l] : ch->c[5][l];
+    const double px = p3 ? 0.0 : p4 ? x3 : x4;
+    const double pf = p3 ? -0.0 : p4 ? ch->f4[l] : ch->f5[l];
+    const double plo = p3 ? 0.0 : p4 ? x3 : x4;
+    const double phi = p3 ? x3 : p4 ? x4 : INFINITY;
+    ch->piece.slope[l] = neg ? ns : ps;
+    ch->piece.x0[l] = neg ? nx : px;
+    ch->piece.f0[l] = neg ? nf : pf;
+    ch->piece.lo[l] = neg ? nlo : plo;
+    ch->piece.hi[l] = neg ? nhi : phi;
 }
 
 /* Lane l's road piece under axle i's wheel at x (vs_route_piece_at; the
@@ -220,26 +250,49 @@ static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict 
             for (int l = 0; l < W; l++)
                 if (!(rd->lo[l] <= wx[l] && wx[l] < rd->hi[l]))
                     lane_road_find(L, i, l, wx[l]);
-        LANE_LOOP for (int l = 0; l < W; l++) {
+        /* the characteristics' arguments, and whether any lane left one
+         * of its pieces (a vector test; then every lane's pieces found
+         * again, in vector loops) */
+        VS_LANE_ALIGN double d[VS_LANES], xs[5][VS_LANES];
+        moved = 0.0;
+        LANE_LOOP_SUM_MOVED for (int l = 0; l < W; l++) {
             double h, slope;
             double tt = rd->level[l] > 0.0 ? 0.0 : wx[l] - rd->origin[l];
             vs_kernel_road(rd->c[0][l], rd->c[1][l], rd->c[2][l], rd->c[3][l], tt, &h, &slope);
             /* the point follower (model.c tyre_force) */
-            double d = vs_kernel_point_deflection(wy[l], a->radius[l], h);
+            double dl = vs_kernel_point_deflection(wy[l], a->radius[l], h);
             double rt = vs_kernel_point_rate(qdi[l], slope, wvx[l]);
-            double td = d > 0 ? 0.0 : d, tr = d > 0 ? 0.0 : rt; /* airborne: no contact */
-            double fw = vs_kernel_wheel_force(d, lane_charac(&a->stiffness, l, td),
-                                              lane_charac(&a->damping, l, tr), a->tyre_count[l],
-                                              1.0);
-            /* suspension forces (2.31-2.37) */
-            double fs = vs_kernel_element(
-                lane_charac(&a->spring, l, a->sp_ratio[l] * defl[l] + a->sp_initial[l]),
-                a->sp_count[l], a->sp_ratio[l]);
-            double fb = vs_kernel_element(
-                lane_charac(&a->bumpstop, l, a->bs_ratio[l] * defl[l] + a->bs_initial[l]),
-                a->bs_count[l], a->bs_ratio[l]);
-            double fd = vs_kernel_element(lane_charac(&a->damper, l, a->dm_ratio[l] * rate[l]),
-                                          a->dm_count[l], a->dm_ratio[l]);
+            d[l] = dl;
+            xs[0][l] = dl > 0 ? 0.0 : dl; /* airborne: no contact */
+            xs[1][l] = dl > 0 ? 0.0 : rt;
+            xs[2][l] = a->sp_ratio[l] * defl[l] + a->sp_initial[l]; /* (2.31-2.37) */
+            xs[3][l] = a->bs_ratio[l] * defl[l] + a->bs_initial[l];
+            xs[4][l] = a->dm_ratio[l] * rate[l];
+            moved += lane_piece_missed(&a->stiffness, l, xs[0][l]) +
+                     lane_piece_missed(&a->damping, l, xs[1][l]) +
+                     lane_piece_missed(&a->spring, l, xs[2][l]) +
+                     lane_piece_missed(&a->bumpstop, l, xs[3][l]) +
+                     lane_piece_missed(&a->damper, l, xs[4][l]);
+        }
+        if (moved > 0.0) {
+            vs_lane_charac *chs[5] = {&a->stiffness, &a->damping, &a->spring, &a->bumpstop,
+                                      &a->damper};
+            for (int c = 0; c < 5; c++) {
+                vs_lane_charac *restrict ch = chs[c];
+                LANE_LOOP for (int l = 0; l < W; l++)
+                    lane_piece_find(ch, l, xs[c][l]);
+            }
+        }
+        LANE_LOOP for (int l = 0; l < W; l++) {
+            double fw = vs_kernel_wheel_force(d[l], lane_charac(&a->stiffness, l, xs[0][l]),
+                                              lane_charac(&a->damping, l, xs[1][l]),
+                                              a->tyre_count[l], 1.0);
+            double fs = vs_kernel_element(lane_charac(&a->spring, l, xs[2][l]), a->sp_count[l],
+                                          a->sp_ratio[l]);
+            double fb = vs_kernel_element(lane_charac(&a->bumpstop, l, xs[3][l]),
+                                          a->bs_count[l], a->bs_ratio[l]);
+            double fd = vs_kernel_element(lane_charac(&a->damper, l, xs[4][l]), a->dm_count[l],
+                                          a->dm_ratio[l]);
             double fe = fs + fd + fb;
             vs_kernel_arm k = {.s_rel = o->s_rel[l], .c_rel = o->c_rel[l], .sb = sb[l],
                                .cb = o->cb[l], .xb = xb[l]};

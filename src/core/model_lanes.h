@@ -23,11 +23,16 @@
 #define VS_LANE_ALIGN _Alignas(64)
 
 /* A characteristic per lane: the inner abscissas x2..x5 (x[1..4]), the six
- * slopes and the break-point forces (charac.h). */
+ * slopes and the break-point forces (charac.h); and the piece last used in
+ * each lane, F0 + c·(x − X0), while its argument stays in [lo, hi). */
 typedef struct vs_lane_charac {
     VS_LANE_ALIGN double x[4][VS_LANES];
     double c[6][VS_LANES];
     double f2[VS_LANES], f3[VS_LANES], f4[VS_LANES], f5[VS_LANES];
+    struct vs_lane_piece {
+        VS_LANE_ALIGN double lo[VS_LANES], hi[VS_LANES], slope[VS_LANES], x0[VS_LANES],
+            f0[VS_LANES];
+    } piece;
 } vs_lane_charac;
 
 typedef struct vs_lane_axle {
