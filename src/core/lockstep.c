@@ -86,37 +86,32 @@ static void output(group *g, size_t k)
     }
 }
 
-/* After a lock-step step: the lanes whose step failed or whose state is not
- * finite go through vs_sim_step_done with exactly the scalar step's state
- * (its last good state when a stage failed: the scalar step returns before
- * changing y); the others count the step. One vector test for all lanes
- * first: nothing per lane while all is well. */
-static void check_step(group *g)
+/* After a lock-step step (trouble: what vs_lanes_rk4_step returned): the
+ * lanes whose step failed or whose state is not finite go through
+ * vs_sim_step_done with exactly the scalar step's state (its last good
+ * state when a stage failed: the scalar step returns before changing y);
+ * the others count the step. Nothing per lane while all is well. */
+static void check_step(group *g, int trouble)
 {
     const int n2 = 2 * g->run[0].m.n_dof;
-    VS_LANE_ALIGN double finite[VS_LANES]; /* doubles and selects: one vector loop */
-    double trouble = 0.0;
-    for (int l = 0; l < VS_LANES; l++)
-        finite[l] = g->bad[l] ? 0.0 : 1.0;
-    for (int j = 0; j < n2; j++)
-        for (int l = 0; l < VS_LANES; l++)
-            finite[l] = fabs(g->y[j][l]) <= DBL_MAX ? finite[l] : 0.0;
-    for (int l = 0; l < g->n; l++)
-        trouble += g->alive[l] && finite[l] == 0.0 ? 1.0 : 0.0;
-    if (trouble > 0.0)
-        for (int l = 0; l < g->n; l++) {
-            if (!g->alive[l] || finite[l] != 0.0)
-                continue;
-            vs_sim_run *s = &g->run[l];
-            double last_good[2 * VS_MAX_DOF];
-            for (int j = 0; j < n2; j++) {
-                last_good[j] = g->last[j][l];
-                s->y[j] = g->bad[l] ? g->last[j][l] : g->y[j][l];
-                g->y[j][l] = g->last[j][l]; /* the lane computes on, unseen, from here */
-            }
-            s->step = g->step;
-            lane_finish(g, l, vs_sim_step_done(s, last_good, g->bad[l], &g->res[l]->err));
+    for (int l = 0; trouble && l < g->n; l++) {
+        if (!g->alive[l])
+            continue;
+        int finite = !g->bad[l];
+        for (int j = 0; j < n2; j++)
+            finite = finite && fabs(g->y[j][l]) <= DBL_MAX;
+        if (finite)
+            continue;
+        vs_sim_run *s = &g->run[l];
+        double last_good[2 * VS_MAX_DOF];
+        for (int j = 0; j < n2; j++) {
+            last_good[j] = g->last[j][l];
+            s->y[j] = g->bad[l] ? g->last[j][l] : g->y[j][l];
+            g->y[j][l] = g->last[j][l]; /* the lane computes on, unseen, from here */
         }
+        s->step = g->step;
+        lane_finish(g, l, vs_sim_step_done(s, last_good, g->bad[l], &g->res[l]->err));
+    }
     g->step++;
 }
 
@@ -154,9 +149,10 @@ static void integrate(group *g)
             if (g->n_alive == 0)
                 return;
             memcpy(g->last, g->y, (size_t)n2 * sizeof g->y[0]);
-            vs_lanes_rk4_step(&g->lanes, (double)g->step * dt, dt, g->y,
-                              sub == 0 ? (const double (*)[VS_LANES])g->k1 : NULL, g->bad);
-            check_step(g);
+            int trouble = vs_lanes_rk4_step(&g->lanes, (double)g->step * dt, dt, g->y,
+                                            sub == 0 ? (const double (*)[VS_LANES])g->k1 : NULL,
+                                            g->bad);
+            check_step(g, trouble);
         }
     }
     for (int l = 0; l < g->n; l++)

@@ -12,6 +12,7 @@
 #include "model_lanes.h"
 #include "model_kernel.h"
 
+#include <float.h>
 #include <string.h>
 
 /* GCC or clang on x86-64: one copy of the step per instruction set, the best
@@ -317,71 +318,95 @@ static inline __attribute__((always_inline)) void lanes_eval(vs_lanes *restrict 
     }
 }
 
-/* The derivative (q̇, q̈) of every lane; a lane's bad keeps its first stage's. */
-static inline __attribute__((always_inline)) void lanes_derivative(
-    vs_lanes *restrict L, const int W, double t, const double (*restrict y)[VS_LANES],
-    double (*restrict dy)[VS_LANES], int *restrict bad)
+/* q̈ of every lane at stage state y; a lane's bad keeps its first stage's. */
+static inline __attribute__((always_inline)) void lanes_stage(vs_lanes *restrict L, const int W,
+                                                              double t,
+                                                              const double (*restrict y)[VS_LANES],
+                                                              double (*restrict qdd)[VS_LANES],
+                                                              int *restrict bad)
 {
-    const int n = L->n_dof;
     VS_LANE_ALIGN double stage_bad[VS_LANES];
-    lanes_eval(L, W, t, y, dy + n, stage_bad);
-    for (int j = 0; j < n; j++)
-        LANE_LOOP for (int l = 0; l < W; l++)
-            dy[j][l] = y[n + j][l];
+    lanes_eval(L, W, t, y, qdd, stage_bad);
     LANE_LOOP for (int l = 0; l < W; l++)
         bad[l] = bad[l] ? bad[l] : (int)stage_bad[l];
 }
 
-/* vs_model_rk4_step_from, lane-wise, with the same operations in the same order. */
-static inline __attribute__((always_inline)) void lanes_rk4(vs_lanes *restrict L, const int W,
-                                                            double t, double dt,
-                                                            double (*restrict y)[VS_LANES],
-                                                            const double (*restrict k1q)[VS_LANES],
-                                                            int *restrict bad)
+/* vs_model_rk4_step_from, lane-wise, with the same operations in the same
+ * order and its layout: a stage's q̇ read in place from its state (s1..s3,
+ * y itself for the first), its q̈ written straight into a1..a4. Returns the
+ * number of lanes (of W) whose step failed or whose new state is not
+ * finite: 0, the usual case, spares the caller any per-lane look. */
+static inline __attribute__((always_inline)) int lanes_rk4(vs_lanes *restrict L, const int W,
+                                                           double t, double dt,
+                                                           double (*restrict y)[VS_LANES],
+                                                           const double (*restrict k1q)[VS_LANES],
+                                                           int *restrict bad)
 {
-    const int n = L->n_dof, n2 = 2 * n;
-    VS_LANE_ALIGN double k1[2 * VS_MAX_DOF][VS_LANES], k2[2 * VS_MAX_DOF][VS_LANES],
-        k3[2 * VS_MAX_DOF][VS_LANES], k4[2 * VS_MAX_DOF][VS_LANES], mid[2 * VS_MAX_DOF][VS_LANES];
+    const int n = L->n_dof;
+    VS_LANE_ALIGN double a1[VS_MAX_DOF][VS_LANES], a2[VS_MAX_DOF][VS_LANES],
+        a3[VS_MAX_DOF][VS_LANES], a4[VS_MAX_DOF][VS_LANES];
+    VS_LANE_ALIGN double s1[2 * VS_MAX_DOF][VS_LANES], s2[2 * VS_MAX_DOF][VS_LANES],
+        s3[2 * VS_MAX_DOF][VS_LANES];
+    const double (*v0)[VS_LANES] = (const double (*)[VS_LANES])y + n, (*v1)[VS_LANES] = s1 + n,
+        (*v2)[VS_LANES] = s2 + n, (*v3)[VS_LANES] = s3 + n;
     LANE_LOOP for (int l = 0; l < W; l++)
         bad[l] = 0;
     if (k1q) {
         for (int j = 0; j < n; j++)
-            LANE_LOOP for (int l = 0; l < W; l++) {
-                k1[j][l] = y[n + j][l];
-                k1[n + j][l] = k1q[j][l];
-            }
+            LANE_LOOP for (int l = 0; l < W; l++)
+                a1[j][l] = k1q[j][l];
     } else {
-        lanes_derivative(L, W, t, (const double (*)[VS_LANES])y, k1, bad);
+        lanes_stage(L, W, t, (const double (*)[VS_LANES])y, a1, bad);
     }
-    for (int j = 0; j < n2; j++)
-        LANE_LOOP for (int l = 0; l < W; l++)
-            mid[j][l] = y[j][l] + 0.5 * dt * k1[j][l];
-    lanes_derivative(L, W, t + 0.5 * dt, (const double (*)[VS_LANES])mid, k2, bad);
-    for (int j = 0; j < n2; j++)
-        LANE_LOOP for (int l = 0; l < W; l++)
-            mid[j][l] = y[j][l] + 0.5 * dt * k2[j][l];
-    lanes_derivative(L, W, t + 0.5 * dt, (const double (*)[VS_LANES])mid, k3, bad);
-    for (int j = 0; j < n2; j++)
-        LANE_LOOP for (int l = 0; l < W; l++)
-            mid[j][l] = y[j][l] + dt * k3[j][l];
-    lanes_derivative(L, W, t + dt, (const double (*)[VS_LANES])mid, k4, bad);
-    for (int j = 0; j < n2; j++)
-        LANE_LOOP for (int l = 0; l < W; l++)
-            y[j][l] += dt / 6.0 * (k1[j][l] + 2.0 * k2[j][l] + 2.0 * k3[j][l] + k4[j][l]);
+    for (int j = 0; j < n; j++)
+        LANE_LOOP for (int l = 0; l < W; l++) {
+            s1[j][l] = y[j][l] + 0.5 * dt * v0[j][l];
+            s1[n + j][l] = y[n + j][l] + 0.5 * dt * a1[j][l];
+        }
+    lanes_stage(L, W, t + 0.5 * dt, (const double (*)[VS_LANES])s1, a2, bad);
+    for (int j = 0; j < n; j++)
+        LANE_LOOP for (int l = 0; l < W; l++) {
+            s2[j][l] = y[j][l] + 0.5 * dt * v1[j][l];
+            s2[n + j][l] = y[n + j][l] + 0.5 * dt * a2[j][l];
+        }
+    lanes_stage(L, W, t + 0.5 * dt, (const double (*)[VS_LANES])s2, a3, bad);
+    for (int j = 0; j < n; j++)
+        LANE_LOOP for (int l = 0; l < W; l++) {
+            s3[j][l] = y[j][l] + dt * v2[j][l];
+            s3[n + j][l] = y[n + j][l] + dt * a3[j][l];
+        }
+    lanes_stage(L, W, t + dt, (const double (*)[VS_LANES])s3, a4, bad);
+    VS_LANE_ALIGN double finite[VS_LANES];
+    LANE_LOOP for (int l = 0; l < W; l++)
+        finite[l] = bad[l] ? 0.0 : 1.0;
+    for (int j = 0; j < n; j++) /* q first: v0 is y's q̇, still the step's start */
+        LANE_LOOP for (int l = 0; l < W; l++) {
+            y[j][l] += dt / 6.0 * (v0[j][l] + 2.0 * v1[j][l] + 2.0 * v2[j][l] + v3[j][l]);
+            finite[l] = fabs(y[j][l]) <= DBL_MAX ? finite[l] : 0.0;
+        }
+    for (int j = 0; j < n; j++)
+        LANE_LOOP for (int l = 0; l < W; l++) {
+            y[n + j][l] += dt / 6.0 * (a1[j][l] + 2.0 * a2[j][l] + 2.0 * a3[j][l] + a4[j][l]);
+            finite[l] = fabs(y[n + j][l]) <= DBL_MAX ? finite[l] : 0.0;
+        }
+    double trouble = 0.0;
+    _Pragma("omp simd reduction(+:trouble)") for (int l = 0; l < W; l++)
+        trouble += finite[l] != 0.0 ? 0.0 : 1.0;
+    return (int)trouble;
 }
 
 /* One copy of the step per instruction set and width; the loops are the same
  * C, so each copy does the same IEEE operations in the same order. */
 #define LANES_STEPS(suffix, attr)                                                               \
-    attr static void step4_##suffix(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],   \
-                                    const double (*k1)[VS_LANES], int *bad)                     \
+    attr static int step4_##suffix(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],    \
+                                   const double (*k1)[VS_LANES], int *bad)                      \
     {                                                                                           \
-        lanes_rk4(L, 4, t, dt, y, k1, bad);                                                     \
+        return lanes_rk4(L, 4, t, dt, y, k1, bad);                                              \
     }                                                                                           \
-    attr static void step8_##suffix(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],   \
-                                    const double (*k1)[VS_LANES], int *bad)                     \
+    attr static int step8_##suffix(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],    \
+                                   const double (*k1)[VS_LANES], int *bad)                      \
     {                                                                                           \
-        lanes_rk4(L, VS_LANES, t, dt, y, k1, bad);                                              \
+        return lanes_rk4(L, VS_LANES, t, dt, y, k1, bad);                                       \
     }
 LANES_STEPS(default, )
 #if LANES_X86
@@ -392,7 +417,7 @@ LANES_STEPS(avx2, __attribute__((target("avx2"))))
 LANES_STEPS(avx512, __attribute__((target("avx512f,avx512vl,avx512dq"))))
 #endif
 
-typedef void lanes_step(vs_lanes *, double, double, double (*)[VS_LANES], const double (*)[VS_LANES],
+typedef int lanes_step(vs_lanes *, double, double, double (*)[VS_LANES], const double (*)[VS_LANES],
                         int *);
 static const struct {
     const char *name;
@@ -439,10 +464,10 @@ int vs_lanes_use_isa(const char *name)
     return 0;
 }
 
-void vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
-                       const double (*k1)[VS_LANES], int *bad)
+int vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
+                      const double (*k1)[VS_LANES], int *bad)
 {
-    (L->width == 4 ? isas[L->isa].step4 : isas[L->isa].step8)(L, t, dt, y, k1, bad);
+    return (L->width == 4 ? isas[L->isa].step4 : isas[L->isa].step8)(L, t, dt, y, k1, bad);
 }
 
 const char *vs_lanes_isa(void)

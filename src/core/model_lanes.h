@@ -84,9 +84,11 @@ void vs_lanes_set(vs_lanes *L, int l, const vs_model *m);
  * vs_model_rk4_step_from would return for lane l (0, or the 1-based axle
  * out of its arm's reach at the first stage that failed); a lane that fails
  * still completes the step with clamped values (its result is to be
- * discarded, as the scalar step discards it), the others are undisturbed. */
-void vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
-                       const double (*k1)[VS_LANES], int *bad);
+ * discarded, as the scalar step discards it), the others are undisturbed.
+ * Returns the number of lanes (of the width) whose step failed or whose new
+ * state has a component that is not finite: when 0, no lane needs a look. */
+int vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
+                      const double (*k1)[VS_LANES], int *bad);
 
 /* The instruction set the lane loops run with here ("avx512": AVX-512 F, VL
  * and DQ; "avx2"; or "default": SSE2 on x86-64, the compiler's baseline
