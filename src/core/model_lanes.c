@@ -3,10 +3,12 @@
  * across the design points; W is a compile-time 4 or 8, so the compiler turns
  * each loop into a few vector instructions. The per-lane arithmetic is
  * model_kernel.h's, as vs_model_eval's; the branches of the scalar code are
- * selects here (characteristic pieces, airborne, clamping), and the parts
- * that cannot vectorise are short scalar loops per lane, run only when
- * needed: the road's interval search when a wheel has left the piece cached
- * for it (a vector test), libm's sin/cos beyond the series' range. Compiled with
+ * selects here (airborne, clamping) or pieces cached per lane (each
+ * characteristic's piece and the road's interval under each wheel, while
+ * the argument stays on it: a vector test, the piece found again only when
+ * a lane left it), and the parts that cannot vectorise are short scalar
+ * loops per lane, run only when needed: the road's interval search, libm's
+ * sin/cos beyond the series' range. Compiled with
  * -ffp-contract=off like model.c (CMakeLists.txt): results are bit-identical
  * to the scalar step's, whatever the instruction set. */
 #include "model_lanes.h"
@@ -151,6 +153,18 @@ static inline __attribute__((always_inline)) void lane_piece_find(vs_lane_charac
     ch->piece.f0[l] = neg ? nf : pf;
     ch->piece.lo[l] = neg ? nlo : plo;
     ch->piece.hi[l] = neg ? nhi : phi;
+}
+
+void vs_lanes_charac_walk(const vs_charac *ch, int n, const double *x, double *f)
+{
+    vs_lane_charac lc;
+    memset(&lc, 0, sizeof lc);
+    charac_set(&lc, 0, ch);
+    for (int k = 0; k < n; k++) {
+        if (lane_piece_missed(&lc, 0, x[k]) != 0.0)
+            lane_piece_find(&lc, 0, x[k]);
+        f[k] = lane_charac(&lc, 0, x[k]);
+    }
 }
 
 /* Lane l's road piece under axle i's wheel at x (vs_route_piece_at; the

@@ -90,6 +90,11 @@ void vs_lanes_set(vs_lanes *L, int l, const vs_model *m);
 int vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
                       const double (*k1)[VS_LANES], int *bad);
 
+/* vs_charac_eval of ch at x[0..n-1], in that order, through the lanes' path:
+ * one lane's cached piece, found again when x leaves it (for tests: the
+ * results must equal vs_charac_eval's bit for bit). */
+void vs_lanes_charac_walk(const vs_charac *ch, int n, const double *x, double *f);
+
 /* The instruction set the lane loops run with here ("avx512": AVX-512 F, VL
  * and DQ; "avx2"; or "default": SSE2 on x86-64, the compiler's baseline
  * elsewhere), for reports. */
