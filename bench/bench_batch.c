@@ -13,7 +13,8 @@
  *                          simulations per core-second one at a time and in
  *                          batches of 4 and 8, for alternating old and new
  *                          binaries
- *   bench_batch sims N K   only K batches of N simulations (for perf record) */
+ *   bench_batch sims N K   only K batches of N simulations (for perf record;
+ *                          the best of the K) */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -82,13 +83,9 @@ static double step_ns(const vs_route *road, int axles, int n)
     return 1e9 * best / STEPS / count;
 }
 
-/* Simulations per CPU second: `size` jobs of 10 s through vs_simulate_many
- * on one worker (batched), or vs_simulate one after another. */
-static double sims_per_second(const vs_route *road, int size, int batched)
+/* `size` (<= 16) jobs of 10 s on 2-axle design points 0..size-1. */
+static void make_jobs(const vs_route *road, int size, vs_vehicle *v, vs_sim_job *jobs)
 {
-    vs_vehicle v[16];
-    vs_sim_job jobs[16];
-    vs_sim_result res[16];
     for (int k = 0; k < size; k++) {
         v[k] = design_point(2, k);
         jobs[k].vehicle = &v[k];
@@ -96,10 +93,21 @@ static double sims_per_second(const vs_route *road, int size, int batched)
         vs_sim_options_default(&jobs[k].options);
         jobs[k].options.t_end = 10;
     }
+}
+
+/* Simulations per CPU second: `size` jobs of 10 s through vs_simulate_many
+ * on one worker (batched), or vs_simulate one after another; the best of
+ * `reps` times. */
+static double sims_per_second(const vs_route *road, int size, int batched, int reps)
+{
+    vs_vehicle v[16];
+    vs_sim_job jobs[16];
+    vs_sim_result res[16];
+    make_jobs(road, size, v, jobs);
     vs_pool *pool = vs_pool_new(1);
     double best = 1e30;
     vs_error err;
-    for (int rep = 0; rep < 3; rep++) {
+    for (int rep = 0; rep < reps; rep++) {
         double t0 = cpu_now();
         if (batched) {
             vs_simulate_many(jobs, size, pool, res, &err);
@@ -117,35 +125,6 @@ static double sims_per_second(const vs_route *road, int size, int batched)
     return size / best;
 }
 
-/* `sims N K`: K batched runs of N jobs, nothing else (a profile of the batch path). */
-static int profile_sims(const vs_route *road, int size, int times)
-{
-    vs_vehicle v[16];
-    vs_sim_job jobs[16];
-    vs_sim_result res[16];
-    for (int k = 0; k < size; k++) {
-        v[k] = design_point(2, k);
-        jobs[k].vehicle = &v[k];
-        jobs[k].route = road;
-        vs_sim_options_default(&jobs[k].options);
-        jobs[k].options.t_end = 10;
-    }
-    vs_pool *pool = vs_pool_new(1);
-    vs_error err;
-    double t0 = cpu_now();
-    for (int rep = 0; rep < times; rep++) {
-        if (vs_simulate_many(jobs, size, pool, res, &err) != VS_OK) {
-            fprintf(stderr, "%s\n", err.message);
-            return 1;
-        }
-        vs_sim_results_free(res, size);
-    }
-    printf("%d x %d simulations: %.1f per core-second\n", times, size,
-           size * times / (cpu_now() - t0));
-    vs_pool_free(pool);
-    return 0;
-}
-
 int main(int argc, char **argv)
 {
     vs_route *road = bench_road();
@@ -153,16 +132,18 @@ int main(int argc, char **argv)
         return 1;
     if (argc >= 2 && strcmp(argv[1], "sims") == 0) {
         int size = argc > 2 ? atoi(argv[2]) : 8, times = argc > 3 ? atoi(argv[3]) : 50;
-        int rc = size >= 1 && size <= 16 && times >= 1 ? profile_sims(road, size, times) : 2;
+        if (size >= 1 && size <= 16 && times >= 1)
+            printf("%d x %d simulations: best %.1f per core-second\n", times, size,
+                   sims_per_second(road, size, 1, times));
         vs_route_free(road);
-        return rc;
+        return size >= 1 && size <= 16 && times >= 1 ? 0 : 2;
     }
     if (argc >= 2 && strcmp(argv[1], "line") == 0) {
-        double one = sims_per_second(road, 4, 0);
+        double one = sims_per_second(road, 4, 0, 3);
         printf("step ns: scalar %.1f, 4 lanes %.1f, 8 lanes %.1f; sims/core-s: one %.1f, "
                "batch 4 %.1f, batch 8 %.1f\n",
                step_ns(road, 2, 0), step_ns(road, 2, 4), step_ns(road, 2, 8), one,
-               sims_per_second(road, 4, 1), sims_per_second(road, 8, 1));
+               sims_per_second(road, 4, 1, 3), sims_per_second(road, 8, 1, 3));
         vs_route_free(road);
         return 0;
     }
@@ -188,7 +169,8 @@ int main(int argc, char **argv)
     printf("%-6s %12s %12s %8s\n", "batch", "one-by-one", "batched", "x");
     const int sizes[] = {1, 3, 4, 8, 16};
     for (int i = 0; i < 5; i++) {
-        double one = sims_per_second(road, sizes[i], 0), many = sims_per_second(road, sizes[i], 1);
+        double one = sims_per_second(road, sizes[i], 0, 3),
+               many = sims_per_second(road, sizes[i], 1, 3);
         printf("%-6d %12.1f %12.1f %8.2f\n", sizes[i], one, many, many / one);
     }
     vs_route_free(road);
