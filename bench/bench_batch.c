@@ -5,8 +5,19 @@
  * batches of 1, 3, 4, 8 and 16 design points against the same jobs one at a
  * time (vs_simulate). Point follower, ISO 8608 class D road at 30 km/h,
  * dt = 1 ms. Thread CPU time, best of several; figures only, never a
- * pass/fail. Measure ratios: the machine may be shared. */
+ * pass/fail. Measure ratios: the machine may be shared.
+ *
+ *   bench_batch            the tables
+ *   bench_batch line       one line (2 axles): the bare step (scalar, 4 and 8
+ *                          lanes, CPU ns per simulation-step) and whole
+ *                          simulations per core-second one at a time and in
+ *                          batches of 4 and 8, for alternating old and new
+ *                          binaries
+ *   bench_batch sims N K   only K batches of N simulations (for perf record;
+ *                          the best of the K) */
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 #include <time.h>
 
 #include "batch.h"
@@ -72,13 +83,9 @@ static double step_ns(const vs_route *road, int axles, int n)
     return 1e9 * best / STEPS / count;
 }
 
-/* Simulations per CPU second: `size` jobs of 10 s through vs_simulate_many
- * on one worker (batched), or vs_simulate one after another. */
-static double sims_per_second(const vs_route *road, int size, int batched)
+/* `size` (<= 16) jobs of 10 s on 2-axle design points 0..size-1. */
+static void make_jobs(const vs_route *road, int size, vs_vehicle *v, vs_sim_job *jobs)
 {
-    vs_vehicle v[16];
-    vs_sim_job jobs[16];
-    vs_sim_result res[16];
     for (int k = 0; k < size; k++) {
         v[k] = design_point(2, k);
         jobs[k].vehicle = &v[k];
@@ -86,10 +93,21 @@ static double sims_per_second(const vs_route *road, int size, int batched)
         vs_sim_options_default(&jobs[k].options);
         jobs[k].options.t_end = 10;
     }
+}
+
+/* Simulations per CPU second: `size` jobs of 10 s through vs_simulate_many
+ * on one worker (batched), or vs_simulate one after another; the best of
+ * `reps` times. */
+static double sims_per_second(const vs_route *road, int size, int batched, int reps)
+{
+    vs_vehicle v[16];
+    vs_sim_job jobs[16];
+    vs_sim_result res[16];
+    make_jobs(road, size, v, jobs);
     vs_pool *pool = vs_pool_new(1);
     double best = 1e30;
     vs_error err;
-    for (int rep = 0; rep < 3; rep++) {
+    for (int rep = 0; rep < reps; rep++) {
         double t0 = cpu_now();
         if (batched) {
             vs_simulate_many(jobs, size, pool, res, &err);
@@ -107,11 +125,28 @@ static double sims_per_second(const vs_route *road, int size, int batched)
     return size / best;
 }
 
-int main(void)
+int main(int argc, char **argv)
 {
     vs_route *road = bench_road();
     if (!road)
         return 1;
+    if (argc >= 2 && strcmp(argv[1], "sims") == 0) {
+        int size = argc > 2 ? atoi(argv[2]) : 8, times = argc > 3 ? atoi(argv[3]) : 50;
+        if (size >= 1 && size <= 16 && times >= 1)
+            printf("%d x %d simulations: best %.1f per core-second\n", times, size,
+                   sims_per_second(road, size, 1, times));
+        vs_route_free(road);
+        return size >= 1 && size <= 16 && times >= 1 ? 0 : 2;
+    }
+    if (argc >= 2 && strcmp(argv[1], "line") == 0) {
+        double one = sims_per_second(road, 4, 0, 3);
+        printf("step ns: scalar %.1f, 4 lanes %.1f, 8 lanes %.1f; sims/core-s: one %.1f, "
+               "batch 4 %.1f, batch 8 %.1f\n",
+               step_ns(road, 2, 0), step_ns(road, 2, 4), step_ns(road, 2, 8), one,
+               sims_per_second(road, 4, 1, 3), sims_per_second(road, 8, 1, 3));
+        vs_route_free(road);
+        return 0;
+    }
     printf("lock-step lanes with %s; CPU ns per simulation-step (RK4, 4 evaluations)\n",
            vs_lanes_isa());
     printf("%-6s %10s %12s %12s %10s %10s\n", "axles", "scalar", "4 lanes", "8 lanes",
@@ -122,7 +157,7 @@ int main(void)
         printf("%-6d %10.1f %12.1f %12.1f %10.2f %10.2f\n", axles, s, l4, l8, s / l4, s / l8);
     }
     printf("\nper instruction set (2 axles): CPU ns per simulation-step\n");
-    const char *isas[] = {"avx512f", "avx2", "default"};
+    const char *isas[] = {"avx512", "avx2", "default"};
     for (int k = 0; k < 3; k++)
         if (vs_lanes_use_isa(isas[k]))
             printf("%-8s 4 lanes %6.1f   8 lanes %6.1f\n", isas[k], step_ns(road, 2, 4),
@@ -134,7 +169,8 @@ int main(void)
     printf("%-6s %12s %12s %8s\n", "batch", "one-by-one", "batched", "x");
     const int sizes[] = {1, 3, 4, 8, 16};
     for (int i = 0; i < 5; i++) {
-        double one = sims_per_second(road, sizes[i], 0), many = sims_per_second(road, sizes[i], 1);
+        double one = sims_per_second(road, sizes[i], 0, 3),
+               many = sims_per_second(road, sizes[i], 1, 3);
         printf("%-6d %12.1f %12.1f %8.2f\n", sizes[i], one, many, many / one);
     }
     vs_route_free(road);

@@ -17,16 +17,26 @@
 
 #define VS_LANES 8
 
+/* Each lane array on its own 64-byte line (one AVX-512 vector, two AVX2):
+ * vector loads never straddle two cache lines. Every array is a multiple
+ * of 64 bytes, so aligning the first of a struct aligns them all. */
+#define VS_LANE_ALIGN _Alignas(64)
+
 /* A characteristic per lane: the inner abscissas x2..x5 (x[1..4]), the six
- * slopes and the break-point forces (charac.h). */
+ * slopes and the break-point forces (charac.h); and the piece last used in
+ * each lane, F0 + c·(x − X0), while its argument stays in [lo, hi). */
 typedef struct vs_lane_charac {
-    double x[4][VS_LANES];
+    VS_LANE_ALIGN double x[4][VS_LANES];
     double c[6][VS_LANES];
     double f2[VS_LANES], f3[VS_LANES], f4[VS_LANES], f5[VS_LANES];
+    struct vs_lane_piece {
+        VS_LANE_ALIGN double lo[VS_LANES], hi[VS_LANES], slope[VS_LANES], x0[VS_LANES],
+            f0[VS_LANES];
+    } piece;
 } vs_lane_charac;
 
 typedef struct vs_lane_axle {
-    double radius[VS_LANES], initial[VS_LANES];   /* tyre r and δ^t         */
+    VS_LANE_ALIGN double radius[VS_LANES], initial[VS_LANES]; /* tyre r and δ^t      */
     double inv_t[VS_LANES], t_arm[VS_LANES];      /* 1/t_i, t_i              */
     double px[VS_LANES], py[VS_LANES];            /* pivot, body frame       */
     double sign[VS_LANES], arm_e[VS_LANES];       /* vs_model's arm_sign, e  */
@@ -42,15 +52,17 @@ typedef struct vs_lanes {
     int n_lanes;  /* lanes holding a model; the others repeat lane 0 */
     int width;    /* 4 or 8: the lane loops' length                   */
     int n_axles, n_dof, thesis;
+    int isa;      /* the instruction set's copy of the step, chosen at init */
     const vs_route *route;
     double speed;
-    double cg_h[VS_LANES], cg_x[VS_LANES], inv_mass[VS_LANES], inv_inertia[VS_LANES];
+    VS_LANE_ALIGN double cg_h[VS_LANES], cg_x[VS_LANES], inv_mass[VS_LANES], inv_inertia[VS_LANES];
     vs_lane_axle axle[VS_MAX_AXLES];
     vs_route_cursor cursor[VS_MAX_AXLES][VS_LANES];
     /* each wheel's road piece (vs_route_piece) while x stays in [lo, hi):
      * coefficients, origin, and level (1: off the profile, t = 0) */
     struct vs_lane_road {
-        double lo[VS_LANES], hi[VS_LANES], c[4][VS_LANES], origin[VS_LANES], level[VS_LANES];
+        VS_LANE_ALIGN double lo[VS_LANES], hi[VS_LANES], c[4][VS_LANES], origin[VS_LANES],
+            level[VS_LANES];
     } road[VS_MAX_AXLES];
 } vs_lanes;
 
@@ -72,12 +84,20 @@ void vs_lanes_set(vs_lanes *L, int l, const vs_model *m);
  * vs_model_rk4_step_from would return for lane l (0, or the 1-based axle
  * out of its arm's reach at the first stage that failed); a lane that fails
  * still completes the step with clamped values (its result is to be
- * discarded, as the scalar step discards it), the others are undisturbed. */
-void vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
-                       const double (*k1)[VS_LANES], int *bad);
+ * discarded, as the scalar step discards it), the others are undisturbed.
+ * Returns the number of lanes (of the width) whose step failed or whose new
+ * state has a component that is not finite: when 0, no lane needs a look. */
+int vs_lanes_rk4_step(vs_lanes *L, double t, double dt, double (*y)[VS_LANES],
+                      const double (*k1)[VS_LANES], int *bad);
 
-/* The instruction set the lane loops run with here ("avx512f", "avx2" or
- * "default": SSE2 on x86-64, the compiler's baseline elsewhere), for reports. */
+/* vs_charac_eval of ch at x[0..n-1], in that order, through the lanes' path:
+ * one lane's cached piece, found again when x leaves it (for tests: the
+ * results must equal vs_charac_eval's bit for bit). */
+void vs_lanes_charac_walk(const vs_charac *ch, int n, const double *x, double *f);
+
+/* The instruction set the lane loops run with here ("avx512": AVX-512 F, VL
+ * and DQ; "avx2"; or "default": SSE2 on x86-64, the compiler's baseline
+ * elsewhere), for reports. */
 const char *vs_lanes_isa(void);
 
 /* Run the lanes with instruction set `name` at most (tests compare every one
