@@ -36,27 +36,24 @@ static void run_task(void *ctx, int i)
     res->status = vs_simulate(job->vehicle, job->route, &job->options, &res->run, &res->err);
 }
 
-/* How many lock-step tasks for a group of g jobs on `workers` threads: as few
- * as fit the lanes (VS_LANES each), more while every task keeps at least 4
- * jobs and a worker would otherwise idle. */
-static int group_tasks(int g, int workers)
-{
-    int k = (g + VS_LANES - 1) / VS_LANES;
-    while (k < workers && g / (k + 1) >= 4)
-        k++;
-    return k;
-}
+/* The fewest jobs a lock-step task is cut down to so that an idle worker gets
+ * work: a group of 7 on 2 workers runs as 4 + 3 lanes in about 1.9 units of
+ * wall time instead of 3.1 for 7 lanes of an 8-lane step (bench_batch: 3 lanes give 1.7x the
+ * simulations per core-second, 4 give 2.1x, 8 give 2.5x), while a group of 4
+ * cut into 2 + 2 would gain little wall time for much more CPU. */
+#define MIN_CUT 3
 
-/* Group the jobs (order: the job indices group by group, in job order within
- * each) and cut the groups into tasks. Returns the number of tasks. */
-static int plan(const vs_sim_job *jobs, int n, int workers, int *order, task *tasks)
+/* Phase 1: the groups (order: the job indices group by group, in job order
+ * within each; group g is order[first[g] .. first[g] + size[g] - 1]).
+ * Returns the number of groups. */
+static int group_jobs(const vs_sim_job *jobs, int n, int *order, int *first, int *size)
 {
     char *taken = calloc((size_t)n, 1);
-    int n_order = 0, n_tasks = 0;
+    int n_order = 0, n_groups = 0;
     for (int i = 0; i < n; i++) {
         if (taken && taken[i])
             continue;
-        int first = n_order;
+        first[n_groups] = n_order;
         order[n_order++] = i;
         if (taken && jobs[i].vehicle && jobs[i].options.tyre == VS_TYRE_POINT)
             for (int j = i + 1; j < n; j++)
@@ -64,14 +61,62 @@ static int plan(const vs_sim_job *jobs, int n, int workers, int *order, task *ta
                     taken[j] = 1;
                     order[n_order++] = j;
                 }
-        int g = n_order - first, k = group_tasks(g, workers);
-        for (int t = 0, at = first; t < k; t++) { /* sizes differ by at most one */
-            int size = g / k + (t < g % k);
-            tasks[n_tasks++] = (task){at, size};
-            at += size;
-        }
+        size[n_groups] = n_order - first[n_groups];
+        n_groups++;
     }
-    free(taken); /* without it (out of memory) every job is its own task */
+    free(taken); /* without it (out of memory) every job is its own group */
+    return n_groups;
+}
+
+/* Phase 2: how many tasks each group is cut into (cuts[g]): as few as fit
+ * the lanes (VS_LANES each); then, while the whole batch has fewer tasks than
+ * workers, one more cut of the group with the largest tasks, as long as each
+ * keeps MIN_CUT jobs. The cut depends on the batch alone (never on timing),
+ * and lock-step lanes give vs_simulate's bits whatever the cut. */
+static int cut_groups(const int *size, int n_groups, int workers, int *cuts)
+{
+    int n_tasks = 0;
+    for (int g = 0; g < n_groups; g++) {
+        cuts[g] = (size[g] + VS_LANES - 1) / VS_LANES;
+        n_tasks += cuts[g];
+    }
+    while (n_tasks < workers) {
+        int best = -1;
+        for (int g = 0; g < n_groups; g++)
+            if (size[g] / (cuts[g] + 1) >= MIN_CUT &&
+                (best < 0 || size[g] * cuts[best] > size[best] * cuts[g]))
+                best = g;
+        if (best < 0)
+            break;
+        cuts[best]++;
+        n_tasks++;
+    }
+    return n_tasks;
+}
+
+/* The tasks of a batch: its groups, cut. Returns the number of tasks
+ * (at most n: every task holds a job). */
+static int plan(const vs_sim_job *jobs, int n, int workers, int *order, task *tasks)
+{
+    int *first = malloc((size_t)(n > 0 ? n : 1) * 3 * sizeof *first);
+    if (!first) { /* every job its own task, in job order */
+        for (int i = 0; i < n; i++) {
+            order[i] = i;
+            tasks[i] = (task){i, 1};
+        }
+        return n;
+    }
+    int *size = first + n, *cuts = size + n;
+    int n_groups = group_jobs(jobs, n, order, first, size);
+    cut_groups(size, n_groups, workers, cuts);
+    int n_tasks = 0;
+    for (int g = 0; g < n_groups; g++)
+        for (int t = 0, at = first[g]; t < cuts[g]; t++) { /* sizes differ by at most one */
+            int count = size[g] / cuts[g] + (t < size[g] % cuts[g]);
+            tasks[n_tasks++] = (task){at, count};
+            at += count;
+        }
+    free(first);
     return n_tasks;
 }
 
