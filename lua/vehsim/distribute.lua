@@ -17,6 +17,10 @@
 --                                             rank; on an error every rank stops with it
 --   distribute.serve(label, evaluate) -> data ranks 1..N-1: points until rank 0's answer
 --   distribute.public                         vs.mpi: rank, size, host, available
+--   distribute.share(label, n, work) -> list  every rank: pieces[i] = work(i) (a byte
+--                                             string), each computed on one rank
+--                                             (the same queue), on every rank (nil
+--                                             for one process, or inside a study)
 --
 -- The queue: a point to each idle rank; the next point to whichever answers
 -- first (a sector-tyre scenario or a higher speed costs more), and rank 0
@@ -43,6 +47,19 @@ if not have_link then link = nil end
 local M = {}
 
 local TAG = { ready = 1, point = 2, result = 3, failed = 4, done = 5, stop = 8, bye = 9 }
+-- share's own tags (a piece of work handed out, its bytes back, all of them to every rank)
+local SHARE = { task = 11, piece = 12, all = 13 }
+
+-- Inside a study (rank 0 driving, or a rank serving points) the ranks are
+-- the study's: a vs.simulate_many in an objective stays on its rank.
+local in_study = 0
+local function within_study(fn, ...)
+  in_study = in_study + 1
+  local ok, res = pcall(fn, ...)
+  in_study = in_study - 1
+  if not ok then error(res, 0) end
+  return res
+end
 
 M.rank = link and link.rank() or 0
 M.size = link and link.size() or 1
@@ -108,7 +125,9 @@ end
 
 -- ---- ranks 1..N-1 -------------------------------------------------------------------
 
-function M.serve(label, evaluate)
+local serve_points
+function M.serve(label, evaluate) return within_study(serve_points, label, evaluate) end
+function serve_points(label, evaluate)
   studies = studies + 1
   send(0, TAG.ready, { study = studies, label = label, host = M.public.host,
                        threads = simulation.workers() })
@@ -259,7 +278,7 @@ end
 -- fn fails, every rank stops with the same error.
 function M.drive(pool, fn, pack)
   if not pool then return fn() end
-  local ok, result = pcall(fn)
+  local ok, result = pcall(within_study, fn)
   if not ok then
     local msg = { kind = "stop", message = tostring(result), class = util.class(result) }
     for r = 1, M.size - 1 do
@@ -270,6 +289,127 @@ function M.drive(pool, fn, pack)
   local data = pack(result)
   for r = 1, M.size - 1 do send(r, TAG.done, { result = data }) end
   return result
+end
+
+-- ---- work shared by every rank: vs.simulate_many ----------------------------------
+
+-- Every rank calls share(label, n, work) with the same n (SPMD); work(i)
+-- returns piece i as a byte string. Rank 0 hands the pieces out in the
+-- queue (taking one itself while every other rank is busy), the ranks send
+-- them back as they finish, and rank 0 sends the whole list to every rank:
+-- every rank returns the same pieces[1..n]. nil (nothing done) for one
+-- process or inside a study, where the caller works alone. A Lua error in
+-- work on any rank stops every rank with it ("rank K (host): ..." when it
+-- was another rank's).
+local function pack_pieces(pieces)
+  local out = { string.pack("<I4", #pieces) }
+  for i = 1, #pieces do out[i + 1] = string.pack("<s4", pieces[i]) end
+  return table.concat(out)
+end
+
+local function unpack_pieces(bytes)
+  local n, pos = string.unpack("<I4", bytes)
+  local pieces = {}
+  for i = 1, n do pieces[i], pos = string.unpack("<s4", bytes, pos) end
+  return pieces
+end
+
+-- What share sent (bench and docs/cluster.md): pieces out, bytes back, bytes
+-- sent to each rank at the end, and the seconds of that last send.
+M.share_stats = { pieces = 0, bytes_in = 0, bytes_all = 0, seconds_all = 0 }
+
+local function share_root(label, n, work)
+  local pool = M.begin(label)
+  local pieces, idle, busy, out, next_i, failure = {}, {}, {}, 0, 1, nil
+  for r = M.size - 1, 1, -1 do idle[#idle + 1] = r end
+  local function take(from, tag, bytes)
+    if tag == TAG.bye then
+      failure = failure or ended(pool, from, bytes)
+      if busy[from] then busy[from], out = nil, out - 1 end
+      for k = #idle, 1, -1 do if idle[k] == from then table.remove(idle, k) end end
+      return
+    end
+    busy[from], out = nil, out - 1
+    if tag == SHARE.piece then
+      local id, pos = string.unpack("<I4", bytes)
+      pieces[id] = bytes:sub(pos)
+      M.share_stats.bytes_in = M.share_stats.bytes_in + #bytes
+      count_point(from)
+      idle[#idle + 1] = from
+    elseif tag == TAG.failed then
+      local msg = M.decode(bytes, from)
+      failure = failure or { class = msg.class, message = rank_name(pool, from) .. ": " .. msg.message }
+    else
+      failure = failure or string.format("%s: unexpected message (tag %d) from rank %d", label, tag, from)
+    end
+  end
+  while (next_i <= n and not failure) or out > 0 do
+    while next_i <= n and #idle > 0 and not failure do
+      local r = table.remove(idle)
+      link.send(r, SHARE.task, string.pack("<I4", next_i))
+      M.share_stats.pieces = M.share_stats.pieces + 1
+      busy[r], next_i, out = true, next_i + 1, out + 1
+    end
+    if M.root_works and next_i <= n and #idle == 0 and not failure then
+      local i = next_i
+      next_i = i + 1
+      local ok, res = pcall(within_study, work, i)
+      if ok then pieces[i] = res; count_point(0) else failure = { raw = res } end
+      while true do
+        local from, tag, bytes = link.recv(-1, 0)
+        if not from then break end
+        take(from, tag, bytes)
+      end
+    elseif out > 0 then
+      take(link.recv(-1))
+    end
+  end
+  if failure then
+    local stop = type(failure) == "string" and { message = failure }
+      or failure.raw and { message = tostring(failure.raw), class = util.class(failure.raw) } or failure
+    for r = 1, M.size - 1 do
+      if not (pool.gone and pool.gone[r]) then send(r, TAG.stop, stop) end
+    end
+    if failure.raw then error(failure.raw, 0) end -- rank 0's own, as one process raises it
+    if stop.class then error(setmetatable({ class = stop.class, message = stop.message }, core.error_metatable), 0) end
+    error(stop.message, 0)
+  end
+  local all = pack_pieces(pieces)
+  local t0 = core.wall_clock()
+  for r = 1, M.size - 1 do link.send(r, SHARE.all, all) end
+  M.share_stats.bytes_all = M.share_stats.bytes_all + #all
+  M.share_stats.seconds_all = M.share_stats.seconds_all + (core.wall_clock() - t0)
+  return pieces
+end
+
+local function share_serve(label, work)
+  studies = studies + 1
+  send(0, TAG.ready, { study = studies, label = label, host = M.public.host,
+                       threads = simulation.workers() })
+  while true do
+    local from, tag, bytes = link.recv(0)
+    if tag == SHARE.task then
+      local id = string.unpack("<I4", bytes)
+      local ok, res = pcall(within_study, work, id)
+      if ok then
+        link.send(0, SHARE.piece, string.pack("<I4", id) .. res)
+      else
+        send(0, TAG.failed, { id = id, message = tostring(res), class = util.class(res) })
+      end
+    elseif tag == SHARE.all then
+      return unpack_pieces(bytes)
+    elseif tag == TAG.stop then
+      stopped(M.decode(bytes, from))
+    else
+      util.fail("%s: rank %d: unexpected message (tag %d) from rank 0", label, M.rank, tag)
+    end
+  end
+end
+
+function M.share(label, n, work)
+  if M.size == 1 or not link or in_study > 0 then return nil end
+  if M.root then return share_root(label, n, work) end
+  return share_serve(label, work)
 end
 
 return M

@@ -13,6 +13,7 @@ local util = require "vehsim.util"
 local fail = util.fail
 
 local M = {}
+local simulate_shared -- below
 
 -- ---- equilibrium reports ----------------------------------------------------
 
@@ -170,6 +171,70 @@ function M.simulate(vehicle, route, opts)
   return run, partial -- partial: the message of a run cut short (opts.partial)
 end
 
+-- ---- simulate_many on the ranks of an MPI job (issue 16) ------------------------
+
+-- Under mpirun every rank calls vs.simulate_many with the same jobs (SPMD).
+-- At a script's top level the jobs are shared out (vehsim.distribute's
+-- queue) in groups of consecutive jobs, so that jobs alike still form the
+-- core's lock-step batches; a group is simulated on one rank's threads and
+-- comes back as bytes (core.run.encode: the run bit for bit, or the job's
+-- error class and message), and every rank reads every run back: the runs
+-- and errors are those of one process. Inside a study (an objective on a
+-- worker rank) the ranks serve the study, and simulate_many stays local.
+local GROUPS_PER_RANK = 2 -- groups in the queue per rank: balance against batch width
+
+local function encode_results(runs, errors, n)
+  local out = {}
+  for i = 1, n do
+    if runs[i] then
+      out[i] = string.pack("<s4", "R" .. core.run.encode(runs[i]))
+    else
+      local e = errors[i]
+      out[i] = string.pack("<s4", "E" .. string.pack("<s4s4", util.class(e) or "", util.message(e)))
+    end
+  end
+  return table.concat(out)
+end
+
+local function decode_results(piece, jobs, first, runs, errors)
+  local pos, i = 1, first
+  while pos <= #piece do
+    local item
+    item, pos = string.unpack("<s4", piece, pos)
+    local job = jobs[i]
+    if item:sub(1, 1) == "R" then
+      runs[i] = core.run.decode(item:sub(2), job[1], job[2])
+    else
+      local class, message = string.unpack("<s4s4", item, 2)
+      runs[i] = false
+      errors[i] = setmetatable({ class = class ~= "" and class or nil, message = message },
+                               core.error_metatable)
+    end
+    i = i + 1
+  end
+end
+
+-- runs, errors of the shared jobs, or nil when they are not shared (one
+-- process, or inside a study)
+simulate_shared = function(plain)
+  local distribute = require "vehsim.distribute" -- loaded by now (it requires this module)
+  local n = #plain
+  if distribute.size == 1 or n == 0 then return nil end
+  core.run.check_jobs(plain) -- every rank refuses a malformed job as one process does
+  local size = math.max(1, math.ceil(n / (GROUPS_PER_RANK * distribute.size)))
+  local groups = math.ceil(n / size)
+  local pieces = distribute.share("simulate_many", groups, function(g)
+    local first, last = (g - 1) * size + 1, math.min(g * size, n)
+    local sub = table.move(plain, first, last, 1, {})
+    local runs, errors = core.run.simulate_many(sub)
+    return encode_results(runs, errors, #sub)
+  end)
+  if not pieces then return nil end
+  local runs, errors = {}, {}
+  for g, piece in ipairs(pieces) do decode_results(piece, plain, (g - 1) * size + 1, runs, errors) end
+  return runs, errors
+end
+
 -- vs.simulate_many{ {vehicle, route, opts}, ... } (or { vehicle =, route =,
 -- options = } entries): the runs in parallel on all workers, in order. A job
 -- that fails gives false in runs and its message in errors.
@@ -181,7 +246,8 @@ function M.simulate_many(jobs)
     local vehicle, route = job.vehicle or job[1], job.route or job[2] or false
     plain[i] = { vehicle, route, with_t_end("vs.simulate_many", vehicle, route, job.options or job[3]) }
   end
-  local runs, errors = core.run.simulate_many(plain)
+  local runs, errors = simulate_shared(plain)
+  if not runs then runs, errors = core.run.simulate_many(plain) end
   for i, run in ipairs(runs) do
     if run then -- a refused static state fails its job, as a failed simulation does
       local ok, err = pcall(check_static, "vs.simulate_many", plain[i][1], run:equilibrium())

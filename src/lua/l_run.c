@@ -10,7 +10,9 @@
  *   run:summary() -> table, run:equilibrium() -> report table,
  *   run:vehicle() -> the vehicle as simulated (preloads after equilibrium)
  * A diverging simulation raises its error (time, DOF, last state) unless
- * opts.partial is true, when the partial run and the message are returned. */
+ * opts.partial is true, when the partial run and the message are returned.
+ *   core.run.encode(run) -> bytes; core.run.decode(bytes, vehicle, route | false) -> run
+ *   (run_bytes.h: a run sent between the ranks of an MPI job) */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -19,6 +21,7 @@
 #include "batch.h"
 #include "pool.h"
 #include "run.h"
+#include "run_bytes.h"
 #include "stats.h"
 #include "vs_lua.h"
 
@@ -299,20 +302,16 @@ static int l_workers(lua_State *L)
  * batch.h; no Lua while they run); runs[i] is a run, or false with
  * errors[i] its error value (class and message, no position: tostring gives
  * the message). Options are all checked before any simulation starts. */
-static int l_simulate_many(lua_State *L)
+/* Read the n jobs of the table at index 1 into jobs (refusing a malformed
+ * one: every option is checked before any simulation starts); keep holds
+ * the job tables, so that their vehicles and routes stay alive. */
+static void read_jobs(lua_State *L, vs_sim_job *jobs, int n, int keep)
 {
-    vs_lua_check_table(L, 1);
-    int n = (int)luaL_len(L, 1);
-    size_t slots = (size_t)(n > 0 ? n : 1);
-    vs_sim_job *jobs = lua_newuserdatauv(L, slots * sizeof *jobs, 0);
-    vs_sim_result *results = lua_newuserdatauv(L, slots * sizeof *results, 0);
-    lua_createtable(L, n, 0); /* keeps vehicles and routes alive meanwhile */
-    int keep = lua_gettop(L);
     for (int i = 0; i < n; i++) {
         vs_sim_job *job = &jobs[i];
         memset(job, 0, sizeof *job);
         if (lua_rawgeti(L, 1, i + 1) != LUA_TTABLE)
-            return vs_lua_error(L, "simulate_many: job %d must be a table {vehicle, route, opts}", i + 1);
+            vs_lua_error(L, "simulate_many: job %d must be a table {vehicle, route, opts}", i + 1);
         int t = lua_gettop(L);
         lua_rawgeti(L, t, 1);
         job->vehicle = vs_lua_check_vehicle(L, -1);
@@ -325,6 +324,31 @@ static int l_simulate_many(lua_State *L)
         lua_rawseti(L, keep, i + 1);
         lua_pop(L, 3);
     }
+}
+
+/* core.run.check_jobs(jobs): simulate_many's checks of its jobs, raising the
+ * same error, without simulating (the ranks of an MPI job each check the
+ * whole list before the jobs are shared out) */
+static int l_check_jobs(lua_State *L)
+{
+    vs_lua_check_table(L, 1);
+    int n = (int)luaL_len(L, 1);
+    vs_sim_job *jobs = lua_newuserdatauv(L, (size_t)(n > 0 ? n : 1) * sizeof *jobs, 0);
+    lua_createtable(L, n, 0);
+    read_jobs(L, jobs, n, lua_gettop(L));
+    return 0;
+}
+
+static int l_simulate_many(lua_State *L)
+{
+    vs_lua_check_table(L, 1);
+    int n = (int)luaL_len(L, 1);
+    size_t slots = (size_t)(n > 0 ? n : 1);
+    vs_sim_job *jobs = lua_newuserdatauv(L, slots * sizeof *jobs, 0);
+    vs_sim_result *results = lua_newuserdatauv(L, slots * sizeof *results, 0);
+    lua_createtable(L, n, 0); /* keeps vehicles and routes alive meanwhile */
+    int keep = lua_gettop(L);
+    read_jobs(L, jobs, n, keep);
     vs_pool *pool = get_pool(L, 0);
     vs_error err;
     vs_lua_watch_signals();
@@ -356,6 +380,44 @@ static int l_simulate_many(lua_State *L)
         lua_rawseti(L, -3, i + 1);
     }
     return 2;
+}
+
+/* ---- a run as bytes (run_bytes.h) ------------------------------------------- */
+
+static int l_encode(lua_State *L)
+{
+    const vs_run *r = check_run(L, 1);
+    unsigned char *bytes = NULL;
+    size_t len = 0;
+    vs_error err;
+    if (vs_run_encode(r, &bytes, &len, &err) != VS_OK)
+        return vs_lua_raise(L, &err);
+    lua_pushlstring(L, (const char *)bytes, len);
+    free(bytes);
+    return 1;
+}
+
+/* decode(bytes, vehicle, route | false | nil): the run keeps its route, as a
+ * simulated one does */
+static int l_decode(lua_State *L)
+{
+    size_t len;
+    const char *bytes = luaL_checklstring(L, 1, &len);
+    const vs_vehicle *v = vs_lua_check_vehicle(L, 2);
+    int has_route = lua_toboolean(L, 3);
+    if (has_route)
+        vs_lua_check_route(L, 3);
+    run_box *b = lua_newuserdatauv(L, sizeof *b, 1);
+    b->run = NULL;
+    luaL_setmetatable(L, VS_RUN_MT);
+    if (has_route) {
+        lua_pushvalue(L, 3);
+        lua_setiuservalue(L, -2, 1);
+    }
+    vs_error err;
+    if (vs_run_decode((const unsigned char *)bytes, len, v, &b->run, &err) != VS_OK)
+        return vs_lua_raise(L, &err);
+    return 1;
 }
 
 static int l_equilibrium(lua_State *L)
@@ -542,7 +604,9 @@ int vs_lua_open_run(lua_State *L)
     static const luaL_Reg functions[] = {
         {"simulate", l_simulate}, {"simulate_many", l_simulate_many},
         {"equilibrium", l_equilibrium}, {"workers", l_workers},
-        {"set_workers", l_set_workers}, {NULL, NULL}};
+        {"set_workers", l_set_workers}, {"encode", l_encode}, {"decode", l_decode},
+        {"check_jobs", l_check_jobs},
+        {NULL, NULL}};
     lua_newtable(L);
     luaL_setfuncs(L, functions, 0);
     vs_sim_options o;

@@ -124,6 +124,12 @@ const char *vs_mpi_host(void)
     return host;
 }
 
+static void nap(long ns)
+{
+    struct timespec t = {0, ns};
+    nanosleep(&t, NULL);
+}
+
 int vs_mpi_send(int dest, int tag, const char *bytes, size_t len, char *why, size_t why_size)
 {
     if (!started || dest < 0 || dest >= size || dest == rank) {
@@ -134,18 +140,29 @@ int vs_mpi_send(int dest, int tag, const char *bytes, size_t len, char *why, siz
         snprintf(why, why_size, "a message of %zu bytes is too long", len);
         return -1;
     }
-    int code = MPI_Send(bytes, (int)len, MPI_BYTE, dest, tag, MPI_COMM_WORLD);
+    /* MPI_Send of a message beyond Open MPI's eager limit (4 kB on shared
+     * memory: a run of vs.simulate_many is 0.7 MB) waits for the receiver
+     * spinning on its core; on a node with more ranks than cores that took
+     * the core from the rank that was to receive (a piece of simulate_many
+     * took 117 ms instead of 15). So: Isend, and test with naps, as
+     * vs_mpi_recv waits. A small message is done at the first test. */
+    MPI_Request req;
+    int code = MPI_Isend(bytes, (int)len, MPI_BYTE, dest, tag, MPI_COMM_WORLD, &req);
+    long sleep_ns = 2000;
+    for (int done = 0; code == MPI_SUCCESS && !done;) {
+        for (int k = 0; k < 8 && !done && code == MPI_SUCCESS; k++)
+            code = MPI_Test(&req, &done, MPI_STATUS_IGNORE);
+        if (!done && code == MPI_SUCCESS) {
+            nap(sleep_ns);
+            if (sleep_ns < 1000000)
+                sleep_ns *= 2;
+        }
+    }
     if (code != MPI_SUCCESS) {
         error_text(code, why, why_size);
         return -1;
     }
     return 0;
-}
-
-static void nap(long ns)
-{
-    struct timespec t = {0, ns};
-    nanosleep(&t, NULL);
 }
 
 int vs_mpi_recv(int source, double timeout, int *from, int *tag, char **bytes, size_t *len,
