@@ -156,6 +156,15 @@ end
 local Pool = {}
 Pool.__index = Pool
 
+-- take(from, tag, bytes) each message that has arrived, without waiting
+local function take_arrived(take)
+  while true do
+    local from, tag, bytes = link.recv(-1, 0)
+    if not from then return end
+    take(from, tag, bytes)
+  end
+end
+
 -- What rank 0 sent and received over the job (bench/bench_mpi.sh): points
 -- handed out, bytes of their messages and of the answers, points evaluated
 -- by each rank (by_rank[r + 1]: the balance of the queue).
@@ -254,11 +263,7 @@ function Pool:map(points, evaluate, on_result)
       next_i = i + 1
       local ok, res = pcall(evaluate, points[i]) -- rank 0's share, while the others work
       if ok then results[i] = res; count_point(0) else failure = { class = util.class(res), message = tostring(res), raw = res } end
-      while true do -- whatever arrived meanwhile, without waiting
-        local from, tag, bytes = link.recv(-1, 0)
-        if not from then break end
-        take(from, tag, bytes)
-      end
+      take_arrived(take) -- whatever arrived meanwhile, without waiting
     elseif out > 0 then
       take(link.recv(-1))
     end
@@ -355,11 +360,7 @@ local function share_root(label, n, work)
       next_i = i + 1
       local ok, res = pcall(within_study, work, i)
       if ok then pieces[i] = res; count_point(0) else failure = { raw = res } end
-      while true do
-        local from, tag, bytes = link.recv(-1, 0)
-        if not from then break end
-        take(from, tag, bytes)
-      end
+      take_arrived(take)
     elseif out > 0 then
       take(link.recv(-1))
     end

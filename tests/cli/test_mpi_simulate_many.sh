@@ -17,12 +17,7 @@ script="$src/tests/cli/mpi_simulate_many.lua"
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 . "$(dirname "$0")/checks.sh"   # check (passed, failed)
-
-# as tests/cli/test_mpi.sh: root in CI; Open MPI's own allocations at exit
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-export ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}detect_leaks=0"
-export VEHSIM_WORKERS=1
-mpi() { timeout 300 mpirun --oversubscribe --bind-to none -n "$@"; }
+. "$(dirname "$0")/mpi_env.sh"    # mpi N ... (root, leaks, one thread a rank)
 
 for what in jobs study bad; do
   "$VEHSIM" "$script" $what "$tmp/$what.one" >/dev/null 2>&1
@@ -45,7 +40,7 @@ check "study: the sweep's file" cmp "$tmp/study.one.sweep/sweep.csv" "$tmp/study
 check "bad: refused with the script's line" contains "$(cat "$tmp/bad.one.rank0")" \
   "mpi_simulate_many.lua:85: simulate: unknown option 'sped'"
 
-err=$(mpi 3 "$VEHSIM" "$script" root_only "$tmp/root" 2>&1 >/dev/null)
+err=$(timeout 120 bash -c "$(declare -f mpi); mpi 3 '$VEHSIM' '$script' root_only '$tmp/root'" 2>&1 >/dev/null)
 check "rank 0 alone: refused" [ $? -ne 0 ]
 check "... naming a rank that ended its script" contains "$err" "simulate_many: rank "
 check "... without this study" contains "$err" "ended its script without this study"
