@@ -141,11 +141,12 @@ int vs_mpi_send(int dest, int tag, const char *bytes, size_t len, char *why, siz
         return -1;
     }
     /* MPI_Send of a message beyond Open MPI's eager limit (4 kB on shared
-     * memory: a run of vs.simulate_many is 0.7 MB) waits for the receiver
-     * spinning on its core; on a node with more ranks than cores that took
-     * the core from the rank that was to receive (a piece of simulate_many
-     * took 117 ms instead of 15). So: Isend, and test with naps, as
-     * vs_mpi_recv waits. A small message is done at the first test. */
+     * memory; a run of vs.simulate_many is 0.7 MB) busy-waits until the
+     * receiver takes it, which on a node with more ranks than cores takes a
+     * core from the ranks still simulating. So: Isend, and test with naps,
+     * as vs_mpi_recv waits (no gain could be measured on the loaded 2-core
+     * development machine; docs/cluster.md). A small message is done at the
+     * first test, as MPI_Send's was. */
     MPI_Request req;
     int code = MPI_Isend(bytes, (int)len, MPI_BYTE, dest, tag, MPI_COMM_WORLD, &req);
     long sleep_ns = 2000;
