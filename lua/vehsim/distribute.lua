@@ -11,7 +11,8 @@
 --
 --   local pool = distribute.begin(label)      rank 0: nil for one process; waits for
 --                                             every rank to reach the study
---   pool:map(points, evaluate[, on_result])   results in point order (a dynamic queue);
+--   pool:map(points, evaluate[, on_result])   results in point order (a dynamic queue of
+--                                             chunks: evaluate(xs) -> a result per x);
 --                                             on_result(i, result) as soon as 1..i are in
 --   distribute.drive(pool, fn, pack)          rank 0: fn(), then pack(result) to every
 --                                             rank; on an error every rank stops with it
@@ -22,9 +23,11 @@
 --                                             (the same queue), on every rank (nil
 --                                             for one process, or inside a study)
 --
--- The queue: a point to each idle rank; the next point to whichever answers
--- first (a sector-tyre scenario or a higher speed costs more), and rank 0
--- evaluates one itself while every other rank is busy. Results are kept by
+-- The queue: a chunk of consecutive points to each idle rank (up to 8, so a
+-- rank integrates them together in lock step as one process would; smaller
+-- as the queue empties, single points for a gradient's few); the next chunk
+-- to whichever answers first (a sector-tyre scenario or a higher speed costs
+-- more), and rank 0 evaluates one itself while every other rank is busy. Results are kept by
 -- the point's index, so what rank 0 writes is in point order whatever the
 -- order of arrival: the files are byte-identical to one process.
 --
@@ -70,6 +73,9 @@ M.public = { rank = M.rank, size = M.size, available = link ~= nil and link.avai
 -- Whether rank 0 evaluates points itself while every other rank is busy (on
 -- by default: measured in bench/bench_mpi.sh, docs/cluster.md).
 M.root_works = os.getenv "VEHSIM_MPI_ROOT_WORKS" ~= "0"
+
+-- The most points handed out at once: a lock-step batch's lanes (src/core/lockstep.h).
+M.CHUNK = 8
 
 -- ---- messages ---------------------------------------------------------------------
 
@@ -135,9 +141,11 @@ function serve_points(label, evaluate)
     local from, tag, bytes = link.recv(0)
     local msg = M.decode(bytes, from)
     if tag == TAG.point then
-      local ok, res = pcall(evaluate, msg.x)
+      local ok, res = pcall(evaluate, msg.xs)
       if ok then
-        send(0, TAG.result, { id = msg.id, f = res.f, g = res.g, terms = res.terms })
+        local answers = {}
+        for k, r in ipairs(res) do answers[k] = { f = r.f, g = r.g, terms = r.terms } end
+        send(0, TAG.result, { id = msg.id, results = answers })
       else
         send(0, TAG.failed, { id = msg.id, message = tostring(res), class = util.class(res) })
       end
@@ -228,14 +236,26 @@ function Pool:map(points, evaluate, on_result)
   end
   for r = M.size - 1, 1, -1 do idle[#idle + 1] = r end
   local failure
+  -- the next chunk of points: consecutive, as many as leave every rank about
+  -- two more chunks (guided self-scheduling: large chunks first, single points
+  -- at the end and in a gradient's few), at most CHUNK, so that a rank's points
+  -- are integrated together in lock step on its threads, as in one process
+  local function chunk()
+    local n = math.max(1, math.min(M.CHUNK, (#points - next_i + 1) // (2 * M.size)))
+    local xs = table.move(points, next_i, math.min(#points, next_i + n - 1), 1, {})
+    local first = next_i
+    next_i = next_i + #xs
+    return first, xs
+  end
   local function hand_out()
     while next_i <= #points and #idle > 0 and not failure do
       local r = table.remove(idle)
-      local bytes = M.encode { id = next_i, x = points[next_i] }
+      local first, xs = chunk()
+      local bytes = M.encode { id = first, xs = xs }
       link.send(r, TAG.point, bytes)
-      M.stats.points, M.stats.bytes_out = M.stats.points + 1, M.stats.bytes_out + #bytes
+      M.stats.points, M.stats.bytes_out = M.stats.points + #xs, M.stats.bytes_out + #bytes
       busy[r] = true
-      next_i, out = next_i + 1, out + 1
+      out = out + 1
     end
   end
   local function take(from, tag, bytes)
@@ -249,8 +269,10 @@ function Pool:map(points, evaluate, on_result)
     local msg = M.decode(bytes, from)
     busy[from], out = nil, out - 1
     if tag == TAG.result then
-      count_point(from)
-      results[msg.id] = { f = msg.f, g = msg.g or {}, terms = msg.terms }
+      for k, r in ipairs(msg.results) do
+        count_point(from)
+        results[msg.id + k - 1] = { f = r.f, g = r.g or {}, terms = r.terms }
+      end
       idle[#idle + 1] = from
     elseif tag == TAG.failed then
       failure = failure or { class = msg.class, message = rank_name(self, from) .. ": " .. msg.message }
@@ -259,10 +281,13 @@ function Pool:map(points, evaluate, on_result)
   while (next_i <= #points and not failure) or out > 0 do
     hand_out()
     if M.root_works and next_i <= #points and #idle == 0 and not failure then
-      local i = next_i
-      next_i = i + 1
-      local ok, res = pcall(evaluate, points[i]) -- rank 0's share, while the others work
-      if ok then results[i] = res; count_point(0) else failure = { class = util.class(res), message = tostring(res), raw = res } end
+      local first, xs = chunk()
+      local ok, res = pcall(evaluate, xs) -- rank 0's share, while the others work
+      if ok then
+        for k = 1, #xs do results[first + k - 1] = res[k]; count_point(0) end
+      else
+        failure = { class = util.class(res), message = tostring(res), raw = res }
+      end
       take_arrived(take) -- whatever arrived meanwhile, without waiting
     elseif out > 0 then
       take(link.recv(-1))

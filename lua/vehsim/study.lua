@@ -309,13 +309,13 @@ local function evaluate_here(ctx, points)
   return results
 end
 
--- Evaluate design points, here or (under MPI, ctx.pool) a point at a time on
+-- Evaluate design points, here or (under MPI, ctx.pool) in chunks on
 -- every rank (vehsim.distribute), the results in point order either way.
 -- on_result(t, result), if given, sees each result in point order as soon as
 -- it and every one before it are known. Returns
 -- { { f =, g = {...}, terms = criteria terms or nil }, ... }.
 function M.evaluate(ctx, points, on_result)
-  if ctx.pool then return ctx.pool:map(points, function(x) return evaluate_here(ctx, { x })[1] end, on_result) end
+  if ctx.pool then return ctx.pool:map(points, function(xs) return evaluate_here(ctx, xs) end, on_result) end
   local results = evaluate_here(ctx, points)
   if on_result then for t = 1, #results do on_result(t, results[t]) end end
   return results
@@ -324,7 +324,7 @@ end
 -- A rank other than 0 in a study: it evaluates the points rank 0 hands it
 -- and returns rank 0's answer (vehsim.distribute).
 local function serve(label, ctx)
-  return distribute.serve(label, function(x) return evaluate_here(ctx, { x })[1] end)
+  return distribute.serve(label, function(xs) return evaluate_here(ctx, xs) end)
 end
 
 -- ---- the checkpoint's files ---------------------------------------------------------------
