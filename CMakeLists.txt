@@ -61,11 +61,13 @@ set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/linear.c PROPERTIES
 # the lanes' selects and sqrt vectorise; their loops at -O3, `omp simd` pragmas
 # only (-fopenmp-simd: no OpenMP run time). model.c at -O3 too: the scalar
 # step 3-6 % faster for 3 and 4 axles (bench_sim bare, alternated; -O3 changes
-# no rounding, and -march=x86-64-v3 there was slower, 1.0-1.3x).
+# no rounding, and -march=x86-64-v3 there was slower, 1.0-1.3x). clang says
+# (-Wpass-failed) when an `omp simd` loop stays scalar, as in the -O1 fuzz
+# build: a matter of speed there, never of a value, so not an error.
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/model.c PROPERTIES
   COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;$<$<NOT:$<CONFIG:Debug>>:-O3>")
 set_source_files_properties(${PROJECT_SOURCE_DIR}/src/core/model_lanes.c PROPERTIES
-  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopenmp-simd;$<$<NOT:$<CONFIG:Debug>>:-O3>")
+  COMPILE_OPTIONS "-ffp-contract=off;-fno-math-errno;-fno-trapping-math;-fopenmp-simd;$<$<NOT:$<CONFIG:Debug>>:-O3>;$<$<C_COMPILER_ID:Clang>:-Wno-pass-failed>")
 
 # ---- Lua bindings + executable ----------------------------------------------
 file(GLOB VEHSIM_BINDING_SOURCES CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/src/lua/*.c)
