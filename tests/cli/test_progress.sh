@@ -13,7 +13,8 @@ trap "rm -rf \"$tmp\"" EXIT; [ -n "${KEEP:-}" ] && trap - EXIT
 . "$(dirname "$0")/checks.sh"   # check (passed, failed)
 command -v script >/dev/null || { echo "FAIL: script(1) (util-linux/bsdutils) is needed for this test" >&2; exit 1; }
 
-# the small study: the demo's dampers over a half-round, max_steps 40 (about a second);
+# the small study: the demo's dampers over a half-round, max_steps 40 (about a second,
+# paced by the objective);
 # arg 2: "error" makes the objective fail at its 30th evaluation, "forced" sets progress = true,
 # "long": max_steps 1000 (several seconds: time to press Ctrl-C)
 cat >"$tmp/study.lua" <<'EOF'
@@ -28,6 +29,10 @@ vs.optimise{
                 { links = { "axle*.damper.c4", "axle*.damper.c5", "axle*.damper.c6" }, min = 0.2, max = 4, name = "rebound" } },
   objective = function(runs)
     n = n + 1
+    -- 10 ms an evaluation: the study lasts long enough for several redraws (at most
+    -- 10 a second) however fast the simulations get (its ~100 runs take 0.1 s)
+    local t = vs.wall_clock() + 0.01
+    while vs.wall_clock() < t do end
     if mode == "error" and n == 30 then error("objective failed on purpose") end
     return runs.bump:vdv4h "cg" + runs.bump:vdv4h "mp1"
   end,
