@@ -30,15 +30,10 @@ local fail = util.fail -- at the user's line
 local type_name = util.type_name
 
 local function check_keys(fn, opts, known)
-  for k in pairs(opts) do
-    if not known[k] and not LINEARISE_KEYS[k] then
-      local names = {}
-      for n in pairs(known) do names[#names + 1] = n end
-      for n in pairs(LINEARISE_KEYS) do names[#names + 1] = n end
-      table.sort(names)
-      fail("%s: unknown option '%s' (options: %s)", fn, tostring(k), table.concat(names, ", "))
-    end
-  end
+  local all = {}
+  for n in pairs(known) do all[n] = true end
+  for n in pairs(LINEARISE_KEYS) do all[n] = true end
+  util.check_options(fn, opts, all)
 end
 
 function M.linearise(v, opts)

@@ -159,10 +159,7 @@ end
 -- (target, t0, t1, w) or (target, { t0 =, t1 =, weighting =, exposure = })
 local function arguments(fname, target, a, b, c)
   if type(a) == "table" then
-    local known = { t0 = true, t1 = true, weighting = true, exposure = true }
-    for k in pairs(a) do
-      if not known[k] then fail("run:%s: unknown option '%s' (options: t0, t1, weighting, exposure)", fname, tostring(k)) end
-    end
+    util.check_options("run:" .. fname, a, { t0 = true, t1 = true, weighting = true, exposure = true })
     return target, a.t0, a.t1, a.weighting, a.exposure
   end
   return target, a, b, c, nil

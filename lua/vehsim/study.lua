@@ -70,16 +70,7 @@ local M = {}
 
 local function fail(fmt, ...) util.fail("optimise: " .. fmt, ...) end
 
-local function check_fields(t, allowed, what)
-  for k in pairs(t) do
-    if not allowed[k] then
-      local names = {}
-      for name in pairs(allowed) do names[#names + 1] = name end
-      table.sort(names)
-      fail("%s: unknown field '%s' (fields: %s)", what, tostring(k), table.concat(names, ", "))
-    end
-  end
-end
+local function check_fields(t, allowed, what) util.check_options("optimise: " .. what, t, allowed, "field") end
 
 local function set(list) local s = {} for _, k in ipairs(list) do s[k] = true end return s end
 

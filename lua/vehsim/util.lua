@@ -26,9 +26,10 @@
 --                              either bound nil for none (y and t themselves when both are)
 -- util.closest(key, names)     the name in the list `names` nearest to key (edit distance,
 --                              case ignored) when near enough to be a typo, else nil
--- util.unknown_option(fn, key, names)  raise "fn: unknown option 'key' (did you mean
---                              'name'?; options: a, b, ...)", class "input", field key
--- util.check_options(fn, opts, known)  every key of the table opts in the set known
+-- util.unknown_option(fn, key, names[, noun])  raise "fn: unknown option 'key' (did you
+--                              mean 'name'?; options: a, b, ...)", class "input", field key;
+--                              noun "field" says "unknown field ... fields: ..."
+-- util.check_options(fn, opts, known[, noun])  every key of the table opts in the set known
 --                              (name -> true), else unknown_option for the first that is not
 --
 -- An error value (src/lua/vs_lua.c builds them, for the C bindings and for
@@ -146,21 +147,22 @@ function M.closest(key, names)
   return nil
 end
 
-function M.unknown_option(fn, key, names)
+function M.unknown_option(fn, key, names, noun)
+  noun = noun or "option"
   local list = { table.unpack(names) }
   table.sort(list)
   local near = M.closest(key, list)
-  M.fail_as("input", type(key) == "string" and key or nil, "%s: unknown option '%s' (%soptions: %s)", fn,
+  M.fail_as("input", type(key) == "string" and key or nil, "%s: unknown %s '%s' (%s%ss: %s)", fn, noun,
             type(key) == "string" and core.key_shown(key) or tostring(key),
-            near and string.format("did you mean '%s'?; ", near) or "", table.concat(list, ", "))
+            near and string.format("did you mean '%s'?; ", near) or "", noun, table.concat(list, ", "))
 end
 
-function M.check_options(fn, opts, known)
+function M.check_options(fn, opts, known, noun)
   for k in pairs(opts) do
     if not known[k] then
       local names = {}
       for name in pairs(known) do names[#names + 1] = name end
-      M.unknown_option(fn, k, names)
+      M.unknown_option(fn, k, names, noun)
     end
   end
 end
