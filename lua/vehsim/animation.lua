@@ -52,7 +52,6 @@
 local plot = require "vehsim.plot"
 local G = require "vehsim.gnuplot"
 local gif = require "vehsim.gif"
-local simulation = require "vehsim.simulation" -- the number of cores to draw on
 local util = require "vehsim.util"
 local sandbox = require "vehsim.sandbox"
 local files = require "vehsim.files"
@@ -537,10 +536,14 @@ local function animation_script(P, geometry, route, ks, view, ext, delay, opts)
   return L, output_line, frames
 end
 
--- Phase 6: gnuplot draws. A GIF of many frames is drawn in parts, one gnuplot a core
+-- Phase 6: gnuplot draws. A GIF of many frames is drawn in parts, by gnuplots side by side
 -- (libgd's terminal spends ~15 ms a frame, the script's making ~3), each part a run of
 -- consecutive frames, joined by vehsim.gif. Returns the picture's bytes, or nil, message.
 local MIN_PART = 25 -- frames: below this a process's start-up (~30 ms) outweighs the gain
+-- The most parts, whatever the machine: the parts depend on the frames alone, so a GIF's
+-- bytes are the same on any number of cores (libgd's palette fills up as a part is drawn,
+-- so another cut would shade a few anti-aliased pixels otherwise)
+local MAX_PARTS = 4
 local function render(L, output_line, frames, ext)
   local function script(output, from, to)
     L[output_line] = "set output " .. output
@@ -548,7 +551,7 @@ local function render(L, output_line, frames, ext)
   end
   -- (a script file, not a pipe: gnuplot reads a pipe in small pieces, 0.5 s of system
   -- time for the 5 MB of a 6 s animation)
-  local n = math.max(1, ext == "gif" and math.min(simulation.workers(), #frames // MIN_PART) or 1)
+  local n = math.max(1, ext == "gif" and math.min(MAX_PARTS, #frames // MIN_PART) or 1)
   local builds = {}
   for p = 1, n do
     local from, to = (p - 1) * #frames // n + 1, p * #frames // n

@@ -1,7 +1,7 @@
 -- vs.animate's GIF read back from its bytes (the tests' own reader, gifread.lua): the
 -- frame count and every frame's delay as asked, one loop extension; drawn in parts by
--- several gnuplot processes and joined (vehsim.gif), the file shows the same pictures,
--- pixel for pixel, as when one process draws every frame. And vehsim.gif's refusals.
+-- several gnuplot processes and joined (vehsim.gif), each frame is its part's picture,
+-- pixel for pixel, and the file is the same on 1, 2 or 8 cores. And vehsim.gif's refusals.
 package.path = arg[0]:match("(.*/)") .. "?.lua;" .. package.path
 local T = require "testlib"
 local gifread = require "gifread"
@@ -29,11 +29,11 @@ local function animate(workers, name)
   return T.read(file), info
 end
 
-local one, info1 = animate(1, "one.gif")   -- one gnuplot
-local two, info2 = animate(2, "two.gif")   -- 51 frames // 25 = 2 parts: frames 1-25, 26-51
-local three = animate(8, "three.gif")      -- at most 51 // 25 = 2 parts however many cores
+local one, info1 = animate(1, "one.gif")   -- 51 frames // 25 = 2 parts: frames 1-25, 26-51,
+local two, info2 = animate(2, "two.gif")   -- whatever the cores: the parts depend on the
+local three = animate(8, "three.gif")      -- frames alone
 
-for _, case in ipairs { { one, info1, "one process" }, { two, info2, "two processes" } } do
+for _, case in ipairs { { one, info1, "one core" }, { two, info2, "two cores" } } do
   local bytes, info, what = case[1], case[2], case[3]
   local g, why = gifread.read(bytes)
   T.ok(g ~= nil, what .. ": a well-formed GIF89a " .. tostring(why))
@@ -49,6 +49,7 @@ for _, case in ipairs { { one, info1, "one process" }, { two, info2, "two proces
     T.eq(g.width .. "x" .. g.height, "160x100", what .. ": the size asked for")
   end
 end
+T.eq(one, two, "one core or two: the same file, byte for byte")
 T.eq(three, two, "more cores than parts: the same file as two")
 
 -- the join, exactly: the parts gnuplot drew (caught on their way from G.render_all) shown
@@ -72,25 +73,6 @@ if caught and #caught == 2 then
   end
   T.eq(#differ, 0, "each frame as its part shows it (differing: " .. table.concat(differ, " ") .. ")")
   T.ok(pictures[25] ~= pictures[26] and pictures[26] ~= pictures[27], "and they move (frames 25, 26, 27 at the join)")
-end
-
--- against one process: the same pictures but for a few pixels of anti-aliased text. libgd
--- gives a GIF one palette that fills up as frames are drawn and picks the nearest colour
--- already there for an edge pixel, so a part that starts afresh may shade a few of them
--- otherwise (2 to 6 of 16 000 pixels here, in the tick labels)
-local g1 = gifread.read(one)
-if g1 then
-  local p1 = gifread.pictures(g1)
-  local worst = 0
-  for k = 1, want_frames do
-    local n = 0
-    for i = 1, #p1[k], 3 do
-      if p1[k]:sub(i, i + 2) ~= pictures[k]:sub(i, i + 2) then n = n + 1 end
-    end
-    worst = math.max(worst, n)
-  end
-  T.ok(worst <= 16, string.format("one process or two: at most 0.1 %% of pixels differ in a frame (worst %d)", worst))
-  T.eq(p1[25], pictures[25], "the first part's frames are the same, pixel for pixel")
 end
 
 -- vehsim.gif's own checks
